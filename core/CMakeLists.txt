@@ -1,0 +1,9 @@
+circumspect_add_library(core SOURCES
+  error.cpp
+  io.cpp
+  io_json.cpp
+  io_off.cpp
+  io_triangle.cpp
+  number.cpp
+)
+add_subdirectory(tests)

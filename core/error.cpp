@@ -1,0 +1,17 @@
+#include "core/error.h"
+
+namespace circumspect {
+
+namespace {
+std::string format_message(const std::string& file, std::size_t line, const std::string& reason) {
+  return file + ":" + std::to_string(line) + ": " + reason;
+}
+}  // namespace
+
+InputError::InputError(std::string file, std::size_t line, std::string reason)
+    : std::runtime_error(format_message(file, line, reason)),
+      file_(std::move(file)),
+      line_(line),
+      reason_(std::move(reason)) {}
+
+}  // namespace circumspect

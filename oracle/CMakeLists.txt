@@ -1,0 +1,3 @@
+find_package(Boost 1.74 REQUIRED)
+circumspect_add_library(oracle SOURCES exact.cpp DEPS circumspect::core Boost::headers)
+add_subdirectory(tests)
