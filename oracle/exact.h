@@ -1,7 +1,9 @@
 #pragma once
 // The truth that checkers trust: exact predicates on the exact values of the input doubles.
 //
-// Short and obviously correct by construction: every double is an integer times a power of two,
+// orient2d and incircle first try a floating-point filter with a running error bound (declining
+// whenever it cannot certify the sign, overflow and underflow included), then decide exactly.
+// The exact path is short and obviously correct by construction: every double is an integer times a power of two,
 // so each is converted to a Boost.Multiprecision integer at the smallest exponent among the
 // arguments, and the determinant is evaluated in integer arithmetic, which has no rounding.
 // Nothing here shares code with predicates/ (that independence is the point: a bug in the fast
@@ -18,5 +20,13 @@ namespace circumspect::oracle {
 int orient2d(const Point& a, const Point& b, const Point& c);
 int incircle(const Point& a, const Point& b, const Point& c, const Point& d);
 int orient3d_lifted(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// The exact integer evaluations alone, without the floating-point filter that the functions
+// above try first. Tests compare the two paths; nothing else needs these.
+namespace detail {
+int exact_orient2d(const Point& a, const Point& b, const Point& c);
+int exact_incircle(const Point& a, const Point& b, const Point& c, const Point& d);
+int exact_orient3d_lifted(const Point& a, const Point& b, const Point& c, const Point& d);
+}  // namespace detail
 
 }  // namespace circumspect::oracle

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <bit>
 #include <vector>
 
 #include "oracle/exact.h"
@@ -117,5 +118,59 @@ TEST_CASE("oracle laws: permutations flip or keep the sign", "[oracle]") {
     REQUIRE(oracle::incircle(b, a, c, d) == -s);
     REQUIRE(oracle::incircle(a, b, d, c) == -s);
     REQUIRE(oracle::orient3d_lifted(a, b, c, d) == s);
+  }
+}
+
+namespace {
+
+// Doubles from random bit patterns: every finite double, subnormals and both zeros included.
+double random_finite(std::mt19937_64& rng) {
+  for (;;) {
+    double v = std::bit_cast<double>(rng());
+    if (std::isfinite(v)) return v;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("oracle filter never contradicts the exact path", "[oracle]") {
+  namespace detail = circumspect::oracle::detail;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> exponent(-1074, 1023);
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  auto nudge = [&](double v) {
+    for (int k = ulps(rng); k != 0; k += (k > 0 ? -1 : 1))
+      v = std::nextafter(v, k > 0 ? INFINITY : -INFINITY);
+    return v;
+  };
+  for (int i = 0; i < 30000; ++i) {
+    Point p[4];
+    switch (i % 4) {
+      case 0:  // generic
+        for (auto& q : p) q = {u(rng), u(rng)};
+        break;
+      case 1:  // one random scale, near-degenerate: a line and a circle perturbed by ulps
+        for (int k = 0; k < 4; ++k) {
+          double t = u(rng);
+          p[k] = (k < 3) ? Point{nudge(t), nudge(t)} : Point{nudge(std::cos(3 * t)), nudge(std::sin(3 * t))};
+        }
+        if (i % 8 == 1) {
+          for (int k = 0; k < 4; ++k) p[k] = {nudge(std::cos(7 * p[k].x)), nudge(std::sin(7 * p[k].x))};
+        }
+        for (auto& q : p) q = scaled(q, exponent(rng) / 2);
+        break;
+      case 2:  // any finite doubles
+        for (auto& q : p) q = {random_finite(rng), random_finite(rng)};
+        break;
+      default:  // mixed magnitudes, each coordinate with its own exponent
+        for (auto& q : p) q = {std::ldexp(u(rng), exponent(rng)), std::ldexp(u(rng), exponent(rng))};
+        break;
+    }
+    REQUIRE(oracle::orient2d(p[0], p[1], p[2]) == detail::exact_orient2d(p[0], p[1], p[2]));
+    REQUIRE(oracle::incircle(p[0], p[1], p[2], p[3]) ==
+            detail::exact_incircle(p[0], p[1], p[2], p[3]));
+    REQUIRE(detail::exact_orient3d_lifted(p[0], p[1], p[2], p[3]) ==
+            detail::exact_incircle(p[0], p[1], p[2], p[3]));
   }
 }
