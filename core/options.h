@@ -1,0 +1,22 @@
+#pragma once
+// What a caller may ask of an implementation (DESIGN.md: an implementation is a name, what it
+// can do, and a function Mesh(const Input&, const Options&)). Each implementation reads the
+// fields that apply to it and ignores the rest.
+
+#include <cstddef>
+
+namespace circumspect {
+
+// Which predicates/ kernel an implementation computes with (peers have their own and ignore it).
+enum class Kernel { naive, robust, exact };
+
+struct Options {
+  Kernel kernel = Kernel::robust;
+  double min_angle_deg = 20;   // refinement: the smallest angle wanted
+  double max_area = 0;         // refinement: the largest triangle area wanted; 0 = unbounded
+  std::size_t max_steiner = 1'000'000;  // refinement: stop cleanly past this many Steiner points
+  bool keep_convex_hull = false;        // constrained: keep the exterior instead of removing it
+};
+
+
+}  // namespace circumspect

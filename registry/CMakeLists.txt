@@ -1,0 +1,1 @@
+circumspect_add_library(registry SOURCES registry.cpp DEPS circumspect::core circumspect::peers)

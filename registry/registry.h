@@ -1,0 +1,33 @@
+#pragma once
+// Every triangulator circumspect can run, by name: ours (impl/), the peers (oracle/peers/) and,
+// later, external programs. The registry is the one place that sees both impl/ and the peers;
+// neither sees the other (DESIGN.md: independence is the architecture).
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/options.h"
+#include "core/types.h"
+
+namespace circumspect {
+
+enum class ImplKind { dt, cdt, refine, peer };
+std::string_view kind_name(ImplKind kind);
+
+struct Implementation {
+  std::string name;
+  ImplKind kind;
+  std::string description;
+  // Throws (std::exception) when it cannot produce a mesh: a finding, not a pass.
+  std::function<Mesh(const Input&, const Options&)> triangulate;
+};
+
+// In a fixed order: ours first, then the peers.
+const std::vector<Implementation>& implementations();
+
+// nullptr when there is no implementation of that name.
+const Implementation* find_implementation(std::string_view name);
+
+}  // namespace circumspect
