@@ -6,7 +6,7 @@ circumspect_strict_fp(circumspect_oracle)
 # CGAL and Qhull into every part that checks.
 find_package(CGAL REQUIRED)
 find_package(Qhull REQUIRED)
-circumspect_add_library(peers SOURCES peers/distinct.cpp peers/cgal_delaunay.cpp peers/qhull_delaunay.cpp
+circumspect_add_library(peers SOURCES peers/distinct.cpp peers/cgal_delaunay.cpp peers/qhull_delaunay.cpp peers/cgal_constrained.cpp
   DEPS circumspect::oracle CGAL::CGAL Qhull::qhull_r)
 
 add_subdirectory(tests)

@@ -19,6 +19,16 @@ const std::vector<Implementation>& implementations() {
       {"cgal", ImplKind::peer,
        "CGAL Delaunay_triangulation_2, exact predicates inexact constructions kernel",
        [](const Input& in, const Options&) { return oracle::cgal_delaunay(in); }},
+      {"cgal-cdt", ImplKind::peer,
+       "CGAL Constrained_Delaunay_triangulation_2, Epick, crossing constraints split",
+       [](const Input& in, const Options& o) {
+         return oracle::cgal_constrained_delaunay(in, o.keep_convex_hull);
+       }},
+      {"cgal-mesh", ImplKind::peer,
+       "CGAL Delaunay_mesher_2 (--min-angle, --max-area as an edge bound)",
+       [](const Input& in, const Options& o) {
+         return oracle::cgal_mesh(in, o.min_angle_deg, o.max_area);
+       }},
       {"qhull", ImplKind::peer,
        "Qhull (libqhull_r) lower hull of the lifted points, options d Qt Qbb Qc Qz",
        [](const Input& in, const Options&) { return oracle::qhull_delaunay(in); }},
