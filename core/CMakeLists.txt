@@ -4,6 +4,7 @@ circumspect_add_library(core SOURCES
   io_json.cpp
   io_off.cpp
   io_triangle.cpp
+  line_reader.cpp
   number.cpp
 )
 add_subdirectory(tests)

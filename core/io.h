@@ -23,7 +23,9 @@ std::string format_double(double value);
 // --- Triangle formats ---------------------------------------------------------------------
 // .node: points. .poly: points (or none, then the sibling .node supplies them), segments, holes.
 // Indices are 0- or 1-based, decided by the first index in the file; indices must then be
-// consecutive. Attributes and boundary markers are read and discarded.
+// consecutive. Attributes and boundary markers are read and discarded. Segment endpoints of a
+// zero-vertex .poly are in the sibling's base; as an Input does not record it, parse_poly_text
+// takes the base from the .poly's first segment number (read_input uses the .node's own base).
 Input parse_node_text(std::string_view text, const std::string& name);
 Input parse_poly_text(std::string_view text, const std::string& name,
                       const Input* sibling_node = nullptr);
@@ -47,6 +49,8 @@ Mesh read_mesh(const std::filesystem::path& base);
 
 // --- Writers ------------------------------------------------------------------------------
 // Writers number from 1 (Triangle's default) and write every coordinate with format_double.
+// write_input and write_mesh throw InputError(path, 0, reason) when a file cannot be written;
+// write_mesh removes a stale BASE.poly when the mesh has no segments (read_mesh would read it).
 std::string node_text(const std::vector<Point>& points);
 std::string poly_text(const Input& input);            // points inline, segments, holes
 std::string ele_text(const std::vector<Triangle>& triangles);

@@ -1,1 +1,7 @@
-circumspect_add_test(core_tests core SOURCES io_test.cpp DEPS circumspect::core)
+circumspect_add_test(core_tests core SOURCES
+  number_test.cpp
+  io_triangle_test.cpp
+  io_off_json_test.cpp
+  io_robustness_test.cpp
+  io_test.cpp
+  DEPS circumspect::core)
