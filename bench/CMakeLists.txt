@@ -1,0 +1,6 @@
+# Benchmarks: built (not run) with the project; run by hand in a Release build, e.g.
+#   cmake -G Ninja -DCMAKE_BUILD_TYPE=Release <src> && ninja bench_predicates && ./bench/bench_predicates
+find_package(CGAL REQUIRED)
+add_executable(bench_predicates predicates_bench.cpp)
+target_link_libraries(bench_predicates PRIVATE circumspect::predicates circumspect::oracle CGAL::CGAL)
+circumspect_warnings(bench_predicates)
