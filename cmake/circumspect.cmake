@@ -11,6 +11,11 @@ function(circumspect_strict_fp target)
   target_compile_options(${target} PRIVATE -ffp-contract=off -fno-fast-math)
 endfunction()
 
+if(CIRCUMSPECT_LIBFUZZER)
+  # Coverage instrumentation for every library; the targets link libFuzzer's main themselves.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(CIRCUMSPECT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

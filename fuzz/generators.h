@@ -1,0 +1,31 @@
+#pragma once
+// Seeded generators of inputs, by family: shared by `circumspect gen`, the tests, the benchmarks
+// and (later) the campaign. Random uniform input almost never breaks a triangulator; structure
+// does, so most families are degenerate on purpose, with their degeneracy exact in doubles.
+//
+// Deterministic: the same (family, n, seed) gives the same points on every run and machine (the
+// random stream is std::mt19937_64 and doubles are made from its bits directly, not through the
+// library's distributions, whose algorithms are unspecified).
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "core/types.h"
+
+namespace circumspect::fuzz {
+
+struct Family {
+  std::string_view name;
+  std::string_view description;
+  Input (*generate)(std::size_t n, uint64_t seed);
+};
+
+// Every family, in a fixed order.
+const std::vector<Family>& families();
+
+// nullptr when there is no such family.
+const Family* find_family(std::string_view name);
+
+}  // namespace circumspect::fuzz
