@@ -23,6 +23,8 @@ function(circumspect_fuzz_target name source)
   endif()
 endfunction()
 
+add_subdirectory(tests)
+
 circumspect_fuzz_target(fuzz_predicates targets/fuzz_predicates.cpp)
 circumspect_fuzz_target(fuzz_io targets/fuzz_io.cpp)
 

@@ -30,7 +30,12 @@ Input of_points(std::vector<Point> points) {
   return in;
 }
 
-std::size_t side_for(std::size_t n) { return std::max<std::size_t>(2, std::lround(std::sqrt(double(n)))); }
+// The side of the smallest square grid with at least n points.
+std::size_t side_for(std::size_t n) {
+  auto k = std::size_t(std::sqrt(double(n)));
+  while (k * k < n) ++k;
+  return std::max<std::size_t>(2, k);
+}
 
 Input uniform(std::size_t n, uint64_t seed) {
   Stream s(seed);
@@ -59,7 +64,8 @@ Input grid_rotated(std::size_t n, uint64_t seed) {
 
 Input grid_duplicates(std::size_t n, uint64_t seed) {
   Stream s(seed);
-  Input in = grid(std::max<std::size_t>(1, n * 2 / 3), seed);
+  Input in = grid(n * 2 / 3 + (n > 0), seed);
+  in.points.resize(std::min(in.points.size(), n));
   while (in.points.size() < n) in.points.push_back(in.points[s.below(in.points.size())]);
   s.shuffle(in.points);
   return in;

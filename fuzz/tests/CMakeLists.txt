@@ -1,0 +1,1 @@
+circumspect_add_test(fuzz_tests fuzz SOURCES generators_test.cpp DEPS circumspect::fuzz)
