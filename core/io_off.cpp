@@ -27,7 +27,7 @@ std::uint64_t read_off_counts(const LineReader& reader, std::size_t line, Fields
   }
   // Each vertex line holds at least two fields ("x y").
   const std::uint64_t vertices =
-      detail::read_count(reader, line, fields.next(), "vertex", "vertices", 2);
+      detail::read_count(reader, line, fields.next(), "vertex", "vertices");
   while (!fields.empty()) {
     if (detail::read_integer(reader, line, fields.next(), "face or edge count") < 0) {
       reader.fail(line, "negative face or edge count");

@@ -129,7 +129,7 @@ VertexHeader read_vertex_header(const LineReader& reader, const Record& record) 
   Fields fields(record.text);
   check_field_count(reader, record, fields, "vertex header", 4);
   VertexHeader header;
-  header.count = read_count(reader, record.line, fields.next(), "vertex", "vertices", 3);
+  header.count = read_count(reader, record.line, fields.next(), "vertex", "vertices");
   if (header.count > UINT32_MAX) {
     reader.fail(record.line, "header claims " + str(header.count) +
                                  " vertices; at most 4294967295 are supported");
@@ -211,7 +211,7 @@ std::vector<Segment> read_segments(LineReader& reader, std::size_t vertex_count,
   Fields header(record.text);
   check_field_count(reader, record, header, "segment header", 2);
   const std::uint64_t count =
-      read_count(reader, record.line, header.next(), "segment", "segments", 3);
+      read_count(reader, record.line, header.next(), "segment", "segments");
   const bool markers = !header.empty() && read_marker_flag(reader, record.line, header.next());
   std::vector<Segment> segments;
   segments.reserve(count);
@@ -243,7 +243,7 @@ std::vector<Point> read_holes(LineReader& reader) {
   const Record record = read_header(reader, "holes");
   Fields header(record.text);
   check_field_count(reader, record, header, "hole header", 1);
-  const std::uint64_t count = read_count(reader, record.line, header.next(), "hole", "holes", 3);
+  const std::uint64_t count = read_count(reader, record.line, header.next(), "hole", "holes");
   std::vector<Point> holes;
   holes.reserve(count);
   IdSequence ids("hole");
@@ -271,7 +271,7 @@ void skip_regions(LineReader& reader) {
   Fields header(record.text);
   check_field_count(reader, record, header, "region header", 1);
   const std::uint64_t count =
-      read_count(reader, record.line, header.next(), "region", "regions", 4);
+      read_count(reader, record.line, header.next(), "region", "regions");
   IdSequence ids("region");
   read_records(reader, count, "regions", [&](const Record& line, std::uint64_t) {
     Fields fields(line.text);
@@ -376,8 +376,7 @@ std::vector<Triangle> parse_ele(std::string_view text, const std::string& name,
     }
     fields_at_most += static_cast<std::uint64_t>(attributes);
   }
-  const std::uint64_t count = read_count(reader, record.line, count_token, "triangle", "triangles",
-                                         1 + static_cast<std::size_t>(corners));
+  const std::uint64_t count = read_count(reader, record.line, count_token, "triangle", "triangles");
   std::vector<Triangle> triangles;
   triangles.reserve(count);
   IdSequence ids("triangle");

@@ -86,14 +86,13 @@ std::int64_t read_integer(const LineReader& reader, std::size_t line, std::strin
 }
 
 std::uint64_t read_count(const LineReader& reader, std::size_t line, std::string_view token,
-                         std::string_view singular, std::string_view plural,
-                         std::size_t min_fields) {
+                         std::string_view singular, std::string_view plural) {
   const std::int64_t count = read_integer(reader, line, token, std::string(singular) + " count");
   if (count < 0) {
     reader.fail(line, "negative " + std::string(singular) + " count " + std::to_string(count));
   }
   const auto claimed = static_cast<std::uint64_t>(count);
-  if (const std::uint64_t room = reader.capacity(min_fields); claimed > room) {
+  if (const std::uint64_t room = reader.capacity(); claimed > room) {
     const std::string_view noun = claimed == 1 ? singular : plural;
     reader.fail(line, "header claims " + std::to_string(claimed) + " " + std::string(noun) +
                           "; the file can hold at most " + std::to_string(room));

@@ -38,12 +38,12 @@ class LineReader {
 
   [[noreturn]] void fail(std::size_t line, std::string reason) const;
 
-  // How many records of at least `min_fields` fields the remaining bytes can hold: each needs
-  // 2 * min_fields bytes (one byte a field, one separator or line end after each), the last one
-  // a byte less because its line end may be missing.
-  std::uint64_t capacity(std::size_t min_fields) const {
-    return (remaining_bytes() + 1) / (2 * min_fields);
-  }
+  // How many records the remaining bytes can hold: each needs two bytes (a field and a line
+  // end), the last one a byte less because its line end may be missing. The bound counts
+  // one-field records, not full ones: it exists to stop a header from sizing an allocation, and
+  // a looser bound lets a short record be reported as what it is ("vertex 2: expected 2
+  // coordinates, found 1") at its own line, and a truncated file where it ends.
+  std::uint64_t capacity() const { return (remaining_bytes() + 1) / 2; }
 
  private:
   std::string_view text_;
@@ -76,11 +76,10 @@ std::int64_t read_integer(const LineReader& reader, std::size_t line, std::strin
                           std::string_view what);
 
 // A header's record count: an integer, not negative ("negative vertex count -3"), and no more than
-// the remaining bytes can hold as records of `min_fields` fields ("header claims 1000000000000
-// vertices; the file can hold at most 212"), so a caller may reserve that many.
+// the remaining bytes can hold as records ("header claims 1000000000000 vertices; the file can
+// hold at most 212"), so a caller may reserve that many.
 std::uint64_t read_count(const LineReader& reader, std::size_t line, std::string_view token,
-                         std::string_view singular, std::string_view plural,
-                         std::size_t min_fields);
+                         std::string_view singular, std::string_view plural);
 
 // A finite coordinate; errors read "OWNER: non-finite coordinate 'nan'" and the like.
 double read_coordinate(const LineReader& reader, std::size_t line, std::string_view token,

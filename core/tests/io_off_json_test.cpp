@@ -53,7 +53,7 @@ TEST_CASE("OFF: rejected", "[off][error]") {
   off_error("OFF\n1 -2 0\n0 0\n", 2, "negative face or edge count");
   off_error("OFF\n1.5 0 0\n0 0\n", 2, "vertex count: expected an integer, found '1.5'");
   off_error("OFF\n1000000000000 0 0\n0 0\n", 2,
-            "header claims 1000000000000 vertices; the file can hold at most 1");
+            "header claims 1000000000000 vertices; the file can hold at most 2");
   off_error("OFF\n2 0 0\n0 0\n1 nan\n", 4, "vertex 1: non-finite coordinate 'nan'");
   off_error("OFF\n1 0 0\n0 0 inf\n", 3, "vertex 0: non-finite coordinate 'inf'");
   off_error("OFF\n1 0 0\n0 # one coordinate\n", 3, "vertex 0: expected 2 coordinates, found 1");

@@ -113,13 +113,13 @@ TEST_CASE(".node: a count larger than the file can hold fails fast", "[triangle]
   const std::string header = "1000000000000 2 0 0\n";
   std::string text = header;
   for (int k = 1; text.size() < 1024; ++k) text += std::to_string(k) + " 0.5 0.25\n";
-  const std::size_t room = (text.size() - header.size() + 1) / 6;
+  const std::size_t room = (text.size() - header.size() + 1) / 2;
   const auto start = std::chrono::steady_clock::now();
   node_error(
       text, 1,
       "header claims 1000000000000 vertices; the file can hold at most " + std::to_string(room));
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
-  node_error("2 2 0 0\n1 0 0\n", 1, "header claims 2 vertices; the file can hold at most 1");
+  node_error("4 2 0 0\n1 0 0\n", 1, "header claims 4 vertices; the file can hold at most 3");
   node_error("9223372036854775807\n", 1,
              "header claims 9223372036854775807 vertices; the file can hold at most 0");
 }
@@ -156,8 +156,9 @@ TEST_CASE(".node: truncated files report the line where the file ended",
   node_error("3 2 0 0\n1 0.0 0.0\n2 1.0 0.0\n", 3, "file ended after 2 of 3 vertices");
   node_error("3 2 0 0\n1 0.0 0.0\n2 1.0 0.0", 3, "file ended after 2 of 3 vertices");
   node_error("3 2 0 0\n1 0 0\n2 1 0\n# the end\n\n", 5, "file ended after 2 of 3 vertices");
+  node_error("3 2 0 0\n1 0 0\n2 1 0\n", 3, "file ended after 2 of 3 vertices");
   // Too short to hold the records at all: caught by the header, before reading on.
-  node_error("3 2 0 0\n1 0 0\n2 1 0\n", 1, "header claims 3 vertices; the file can hold at most 2");
+  node_error("9 2 0 0\n1 0 0\n2 1 0\n", 1, "header claims 9 vertices; the file can hold at most 6");
   node_error("1 2 0 0\n", 1, "header claims 1 vertex; the file can hold at most 0");
 }
 
@@ -301,7 +302,7 @@ TEST_CASE(".ele: rejected", "[triangle][ele][error]") {
   ele_error("2 3 0\n1 1 2 3\n3 1 3 4\n", 3, "triangle index gap: expected 2, found 3");
   ele_error("-1 3 0\n", 1, "negative triangle count -1");
   ele_error("1000000000000 3 0\n1 1 2 3\n", 1,
-            "header claims 1000000000000 triangles; the file can hold at most 1");
+            "header claims 1000000000000 triangles; the file can hold at most 4");
   ele_error("", 0, "empty file");
   ele_error("1 3 0\n1 1 2 \x01\n", 2, "unexpected character 0x01");
 }
