@@ -1,5 +1,5 @@
 find_package(Boost 1.74 REQUIRED)
-circumspect_add_library(oracle SOURCES exact.cpp DEPS circumspect::core Boost::headers)
+circumspect_add_library(oracle SOURCES exact.cpp exact_extra.cpp angle_bound.cpp brute_force.cpp DEPS circumspect::core Boost::headers)
 circumspect_strict_fp(circumspect_oracle)
 
 # The peers: other people's triangulators, kept apart so that the exact oracle does not drag

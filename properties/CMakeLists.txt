@@ -1,0 +1,21 @@
+circumspect_add_library(properties SOURCES
+  boundary.cpp
+  check.cpp
+  constraints.cpp
+  context.cpp
+  delaunay.cpp
+  domain.cpp
+  euler.cpp
+  hull.cpp
+  input_points.cpp
+  quality.cpp
+  same_subdivision.cpp
+  topology.cpp
+  valid.cpp
+  valid_structure.cpp
+  vertices.cpp
+  violations.cpp
+  DEPS circumspect::core circumspect::oracle
+)
+circumspect_strict_fp(circumspect_properties)
+add_subdirectory(tests)

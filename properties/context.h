@@ -1,0 +1,66 @@
+#pragma once
+// Internal: what the checkers share about one (input, mesh, expectation), derived once.
+// The `valid` layers (valid.cpp) fill `level`, `topology` and `boundary`; every later checker
+// reads them and must look at `level` first.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/types.h"
+#include "properties/check.h"
+#include "properties/input_points.h"
+#include "properties/topology.h"
+
+namespace circumspect::properties::detail {
+
+// How far the triangle list is known to be sound.
+enum class Level {
+  broken,    // an index out of range, a repeated index or a non-finite used coordinate
+  indexed,   // adjacency built, but the structure layer failed
+  manifold,  // every triangle CCW, edge-manifold, single fans: boundary cycles are traced
+  embedded,  // and valid's covering argument holds: no overlap, boundary cycles simple
+};
+
+// One closed boundary curve: edge i runs vertices[i] → vertices[i+1 mod k] and is the
+// half-edge halfedges[i], whose triangle lies on its left.
+struct Cycle {
+  std::vector<uint32_t> vertices;
+  std::vector<uint32_t> halfedges;
+};
+
+inline uint64_t edge_key(uint32_t u, uint32_t v) {
+  return u < v ? (uint64_t(u) << 32 | v) : (uint64_t(v) << 32 | u);
+}
+
+// The input segments as chains of mesh edges (constraints.cpp), derived once at level manifold.
+struct ConstraintChains {
+  std::vector<uint64_t> edges;  // sorted edge_keys of every mesh edge on a found chain
+  bool contains(uint32_t u, uint32_t v) const;
+};
+
+struct Context {
+  Context(const Input& input, const Mesh& mesh, const Expect& expect);
+
+  const Input& input;
+  const Mesh& mesh;
+  Expect expect;
+  bool pslg;  // segments and holes count (every expectation but dt)
+  bool steiner_allowed;
+  InputPoints points;
+
+  Level level = Level::broken;
+  std::optional<Topology> topology;  // from level indexed on
+  std::vector<uint8_t> used;         // per mesh vertex: used by an in-range triangle
+  std::vector<Cycle> cycles;         // boundary cycles, from level manifold on
+  std::size_t outer = SIZE_MAX;      // the cycle through the least used vertex (lexicographic)
+
+  const Point& at(uint32_t v) const { return mesh.vertices[v]; }
+  const std::vector<uint32_t>& hull();     // exact convex hull of the input (input_points.h)
+  std::optional<ConstraintChains> chains;  // filled by constraint_chains() (constraints.h)
+
+ private:
+  std::optional<std::vector<uint32_t>> hull_;
+};
+
+}  // namespace circumspect::properties::detail

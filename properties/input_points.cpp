@@ -1,0 +1,83 @@
+#include "properties/input_points.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "oracle/exact.h"
+
+namespace circumspect::properties::detail {
+namespace {
+
+struct Keyed {
+  double x, y;
+  uint32_t index;
+};
+
+bool all_collinear(const FlatVector<Point>& sorted) {
+  if (sorted.size() < 3) return true;
+  const Point& a = sorted.front();
+  const Point& b = sorted.back();  // a != b: distinct and sorted
+  for (const Point& p : sorted)
+    if (oracle::orient2d(a, b, p) != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+InputPoints analyze_points(const std::vector<Point>& points) {
+  InputPoints info;
+  for (const Point& p : points)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+      info.finite = false;
+      return info;
+    }
+  // Sorting (x, y, index) records keeps the comparisons in cache; ties by index put the first
+  // copy of each location first.
+  FlatVector<Keyed> keyed(points.size());
+  for (uint32_t i = 0; i < points.size(); ++i) keyed[i] = {points[i].x, points[i].y, i};
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.index < b.index;
+  });
+  info.rep.resize(points.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k) {
+    bool same = k > 0 && keyed[k].x == keyed[k - 1].x && keyed[k].y == keyed[k - 1].y;
+    if (same) {
+      info.rep[keyed[k].index] = info.rep[keyed[k - 1].index];
+    } else {
+      info.rep[keyed[k].index] = keyed[k].index;
+      info.distinct.push_back(keyed[k].index);
+      info.distinct_at.push_back({keyed[k].x, keyed[k].y});
+    }
+  }
+  info.collinear = all_collinear(info.distinct_at);
+  return info;
+}
+
+std::vector<uint32_t> convex_hull(const std::vector<Point>& /*points*/, const InputPoints& info) {
+  if (info.collinear) return {};
+  const FlatVector<Point>& p = info.distinct_at;  // sorted; positions, not input indices
+  // Lower chain left to right, then upper chain right to left. Popping only on a strict right
+  // turn keeps points on hull edges. Collinear runs cannot fold back: the order is strictly
+  // monotone along every line, and a chain never holds three collinear points with the middle
+  // one outside the segment of the other two.
+  std::vector<uint32_t> hull;
+  auto build = [&](auto step, std::size_t first, std::size_t count) {
+    std::size_t base = hull.size();
+    for (std::size_t n = 0, i = first; n < count; ++n, i = step(i)) {
+      while (hull.size() >= base + 2 &&
+             oracle::orient2d(p[hull[hull.size() - 2]], p[hull.back()], p[i]) < 0)
+        hull.pop_back();
+      hull.push_back(i);
+    }
+    hull.pop_back();  // the last point starts the other chain
+  };
+  const std::size_t n = p.size();
+  build([](std::size_t i) { return i + 1; }, 0, n);
+  build([](std::size_t i) { return i - 1; }, n - 1, n);
+  for (uint32_t& h : hull) h = info.distinct[h];
+  return hull;
+}
+
+}  // namespace circumspect::properties::detail

@@ -1,0 +1,15 @@
+# The test-only triangulator (triangulate.cpp) uses the oracle's predicates only; never
+# predicates/ or impl/.
+circumspect_add_test(properties_tests properties SOURCES
+  triangulate.cpp
+  check_test.cpp
+  constraints_test.cpp
+  delaunay_test.cpp
+  domain_test.cpp
+  euler_test.cpp
+  hull_test.cpp
+  quality_test.cpp
+  same_subdivision_test.cpp
+  valid_test.cpp
+  vertices_test.cpp
+  DEPS circumspect::properties)

@@ -1,0 +1,124 @@
+// domain: triangles left in a hole, holes without seeds (gaps), pockets cut from the hull, and
+// triangles outside the hull.
+#include <catch2/catch.hpp>
+
+#include "oracle/exact.h"
+#include "properties/tests/fixtures.h"
+
+using namespace circumspect;
+using namespace circumspect::test;
+
+namespace {
+
+// A 6 × 6 square with a 2 × 2 square hole in the middle, bounded by segments.
+Input framed_hole() {
+  return Input{{{0, 0}, {6, 0}, {6, 6}, {0, 6}, {2, 2}, {4, 2}, {4, 4}, {2, 4}},
+               {{4, 5}, {5, 6}, {6, 7}, {7, 4}},
+               {{3, 2.5}}};  // below both diagonals of the inner square: in its lower triangle
+}
+
+bool inner(const Triangle& t) { return t[0] >= 4 && t[1] >= 4 && t[2] >= 4; }
+
+}  // namespace
+
+TEST_CASE("domain flags a triangle left in a hole", "[properties][domain]") {
+  Input in = framed_hole();
+  auto all = delaunay_of(in.points);
+  std::vector<Triangle> ring;
+  for (const auto& t : all)
+    if (!inner(t)) ring.push_back(t);
+  CHECK(check_as(in, mesh_of(in.points, ring), Expectation::cdt).ok());
+  // Keep the hole triangle that holds the seed.
+  std::vector<Triangle> leaky = ring;
+  auto holds_seed = [&](const Triangle& t) {
+    const auto& p = in.points;
+    for (int k = 0; k < 3; ++k)
+      if (oracle::orient2d(p[t[k]], p[t[(k + 1) % 3]], in.holes[0]) <= 0) return false;
+    return inner(t);
+  };
+  auto seeded = std::find_if(all.begin(), all.end(), holds_seed);
+  REQUIRE(seeded != all.end());
+  leaky.push_back(*seeded);
+  const uint32_t t = leaky.size() - 1;
+  auto r = check_as(in, mesh_of(in.points, leaky), Expectation::cdt);
+  INFO(dump(r));
+  CHECK(flags(r, "domain", "hole seed 0 lies in triangle", {t}));
+  CHECK(flags(r, "domain", "1 triangles reachable from it"));
+  // Keep both: the flood reaches both hole triangles and stops at the segments.
+  auto r2 = check_as(in, mesh_of(in.points, all), Expectation::cdt);
+  INFO(dump(r2));
+  CHECK(flags(r2, "domain", "2 triangles reachable from it"));
+  // For dt, holes and segments do not count.
+  CHECK(check_as(in, mesh_of(in.points, all), Expectation::dt).ok());
+}
+
+TEST_CASE("domain flags a gap: a hole without a seed", "[properties][domain]") {
+  Input in = framed_hole();
+  auto tris = delaunay_of(in.points);
+  std::erase_if(tris, inner);
+  SECTION("the seed is missing") {
+    in.holes.clear();
+    auto r = check_as(in, mesh_of(in.points, tris), Expectation::cdt);
+    INFO(dump(r));
+    CHECK(flags(r, "domain", "holds no hole seed", {}, {4, 5, 6, 7}));
+  }
+}
+
+TEST_CASE("domain flags a gap: a missing interior triangle", "[properties][domain]") {
+  Input in{{{0, 0}, {10, 0}, {5, 10}, {4, 3}, {6, 3}, {5, 4.5}}, {}, {}};
+  auto tris = delaunay_of(in.points);
+  REQUIRE(check_as(in, mesh_of(in.points, tris), Expectation::cdt).ok());
+  std::erase_if(tris, [](const Triangle& t) { return t[0] > 2 && t[1] > 2 && t[2] > 2; });
+  auto r = check_as(in, mesh_of(in.points, tris), Expectation::cdt);
+  INFO(dump(r));
+  CHECK(of(r, "valid").empty());  // a hole is a legal shape for a PSLG mesh
+  CHECK(flags(r, "domain", "is neither on the convex hull nor on an input segment"));
+  CHECK(flags(r, "domain", "holds no hole seed", {}, {3, 4, 5}));
+}
+
+TEST_CASE("domain: a hole that reaches the hull leaves a pocket", "[properties][domain]") {
+  // The notch [1, 3] × [0, 1] cut from the bottom of a 4 × 4 square.
+  Input in{{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 0}, {3, 0}, {3, 1}, {1, 1}},
+           {{4, 7}, {7, 6}, {6, 5}},
+           {{2, 0.5}}};
+  auto all = delaunay_of(in.points);
+  auto notch = [](const Triangle& t) { return t[0] >= 4 && t[1] >= 4 && t[2] >= 4; };
+  std::vector<Triangle> kept;
+  for (const auto& t : all)
+    if (!notch(t)) kept.push_back(t);
+  REQUIRE(kept.size() + 2 == all.size());
+  auto r = check_as(in, mesh_of(in.points, kept), Expectation::cdt);
+  INFO(dump(r));
+  CHECK(r.ok());
+  in.holes.clear();
+  auto r2 = check_as(in, mesh_of(in.points, kept), Expectation::cdt);
+  INFO(dump(r2));
+  CHECK(flags(r2, "domain", "the pocket between the hull and the boundary from vertex 4 to 5"));
+  in.holes = {{2, 0.5}};
+  auto r3 = check_as(in, mesh_of(in.points, all), Expectation::cdt);
+  INFO(dump(r3));
+  CHECK(flags(r3, "domain", "hole seed 0 lies in triangle"));
+}
+
+TEST_CASE("domain flags a triangle outside the hull", "[properties][domain]") {
+  Input in{unit_square(), {}, {}};
+  Mesh m = mesh_of(in.points, {{0, 1, 2}, {0, 2, 3}, {0, 4, 1}});
+  m.vertices.push_back({0.5, -0.5});
+  auto r = check_as(in, m, Expectation::conforming);
+  INFO(dump(r));
+  CHECK(of(r, "valid").empty());
+  CHECK(flags(r, "domain", "boundary edge (0, 4) is neither on the convex hull", {2}, {0, 4}));
+}
+
+TEST_CASE("domain: input points inside holes need not be vertices", "[properties][domain]") {
+  Input in = framed_hole();
+  in.points.push_back({3.5, 2.5});  // inside the hole
+  auto tris = delaunay_of(std::vector<Point>(in.points.begin(), in.points.begin() + 8));
+  std::erase_if(tris, inner);
+  auto r = check_as(in, mesh_of(in.points, tris), Expectation::cdt);
+  INFO(dump(r));
+  CHECK(r.ok());
+  // For dt the same point is simply missing.
+  CHECK(flags(check_as(in, mesh_of(in.points, tris), Expectation::dt), "vertices",
+              "input point 8 is not a vertex"));
+}

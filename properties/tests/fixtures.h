@@ -1,0 +1,93 @@
+#pragma once
+// Shared helpers for the property tests: small named inputs, and assertions that a report
+// names a property with the expected triangles and vertices.
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "properties/check.h"
+#include "properties/tests/triangulate.h"
+
+namespace circumspect::test {
+
+using properties::Expect;
+using properties::Expectation;
+using properties::Report;
+using properties::Violation;
+
+inline Input points_input(std::vector<Point> points) { return Input{std::move(points), {}, {}}; }
+
+inline Report check_as(const Input& in, const Mesh& m, Expectation kind = Expectation::dt) {
+  return properties::check(in, m, Expect{kind, 0, 0});
+}
+
+// Every violation on one line each, for INFO().
+inline std::string dump(const std::vector<Violation>& vs) {
+  std::ostringstream s;
+  for (const auto& v : vs) {
+    s << v.property << ": " << v.reason << " [t";
+    for (auto t : v.triangles) s << ' ' << t;
+    s << " | v";
+    for (auto x : v.vertices) s << ' ' << x;
+    s << "]\n";
+  }
+  return s.str();
+}
+inline std::string dump(const Report& r) {
+  std::string s = dump(r.violations);
+  for (const auto& k : r.skipped) s += "skipped " + k + "\n";
+  return s;
+}
+
+inline std::vector<const Violation*> of(const std::vector<Violation>& vs,
+                                        std::string_view property) {
+  std::vector<const Violation*> out;
+  for (const auto& v : vs)
+    if (v.property == property) out.push_back(&v);
+  return out;
+}
+inline std::vector<const Violation*> of(const Report& r, std::string_view property) {
+  return of(r.violations, property);
+}
+
+inline bool contains(const std::vector<uint32_t>& list, uint32_t x) {
+  return std::find(list.begin(), list.end(), x) != list.end();
+}
+
+// Whether some violation of `property` has `text` in its reason and names every listed
+// triangle and vertex.
+inline bool flags(const std::vector<Violation>& vs, std::string_view property,
+                  std::string_view text, std::vector<uint32_t> triangles = {},
+                  std::vector<uint32_t> vertices = {}) {
+  for (const Violation* v : of(vs, property)) {
+    if (v->reason.find(text) == std::string::npos) continue;
+    bool all = true;
+    for (auto t : triangles) all = all && contains(v->triangles, t);
+    for (auto x : vertices) all = all && contains(v->vertices, x);
+    if (all) return true;
+  }
+  return false;
+}
+inline bool flags(const Report& r, std::string_view property, std::string_view text,
+                  std::vector<uint32_t> triangles = {}, std::vector<uint32_t> vertices = {}) {
+  return flags(r.violations, property, text, std::move(triangles), std::move(vertices));
+}
+
+inline bool ran(const Report& r, std::string_view property) {
+  return std::find(r.checked.begin(), r.checked.end(), property) != r.checked.end();
+}
+
+// The unit square, counter-clockwise from the origin.
+inline std::vector<Point> unit_square() { return {{0, 0}, {1, 0}, {1, 1}, {0, 1}}; }
+
+// A Delaunay triangulation of the points, for fixtures: sweep, then Lawson flips.
+inline std::vector<Triangle> delaunay_of(const std::vector<Point>& pts) {
+  auto t = sweep_triangulation(pts);
+  make_delaunay(pts, t);
+  return t;
+}
+
+}  // namespace circumspect::test

@@ -1,0 +1,93 @@
+// same-subdivision: meshes that differ only inside cocircular regions are the same answer;
+// anything else is a difference, reported with the first region that differs.
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "oracle/brute_force.h"
+#include "properties/tests/fixtures.h"
+
+using namespace circumspect;
+using namespace circumspect::test;
+
+TEST_CASE("same-subdivision: the two diagonals of a square agree",
+          "[properties][same-subdivision]") {
+  auto in = points_input(unit_square());
+  Mesh a = mesh_of(in.points, {{0, 1, 2}, {0, 2, 3}}),
+       b = mesh_of(in.points, {{1, 2, 3}, {3, 0, 1}});
+  CHECK(properties::same_subdivision(in, a, b).empty());
+}
+
+TEST_CASE("same-subdivision flags two different subdivisions", "[properties][same-subdivision]") {
+  auto in = points_input({{0, 0}, {2, -1}, {4, 0}, {2, 1}});
+  Mesh good = mesh_of(in.points, {{0, 1, 3}, {1, 2, 3}});
+  Mesh flipped = mesh_of(in.points, {{0, 1, 2}, {0, 2, 3}});
+  auto v = properties::same_subdivision(in, good, flipped);
+  INFO(dump(v));
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].property == "same-subdivision");
+  CHECK(v[0].triangles.size() == 1);
+  CHECK(v[0].vertices.size() == 3);
+  CHECK(v[0].reason.find("is not a region of mesh") != std::string::npos);
+  SECTION("a missing triangle is a difference too") {
+    Mesh fewer = mesh_of(in.points, {{0, 1, 3}});
+    CHECK(flags(properties::same_subdivision(in, good, fewer), "same-subdivision",
+                "a region of mesh A", {1}, {1, 2, 3}));
+  }
+  SECTION("an invalid mesh is reported, not crashed on") {
+    Mesh bad = mesh_of(in.points, {{0, 1, 9}});
+    CHECK(flags(properties::same_subdivision(in, good, bad), "same-subdivision",
+                "mesh B has a triangle index out of range"));
+  }
+}
+
+TEST_CASE("same-subdivision: random diagonals of a lattice agree, a non-cocircular flip does not",
+          "[properties][same-subdivision]") {
+  const uint32_t N = 5;
+  std::vector<Point> p;
+  for (uint32_t j = 0; j <= N; ++j)
+    for (uint32_t i = 0; i <= N; ++i) p.push_back({double(i), double(j)});
+  auto in = points_input(p);
+  std::mt19937_64 rng(3);
+  auto random_diagonals = [&] {
+    std::vector<Triangle> tris;
+    for (uint32_t j = 0; j < N; ++j)
+      for (uint32_t i = 0; i < N; ++i) {
+        uint32_t a = j * (N + 1) + i, b = a + 1, c = a + N + 2, d = a + N + 1;
+        if (rng() & 1)
+          tris.insert(tris.end(), {{a, b, c}, {a, c, d}});
+        else
+          tris.insert(tris.end(), {{a, b, d}, {b, c, d}});
+      }
+    return tris;
+  };
+  Mesh first = mesh_of(p, random_diagonals());
+  for (int k = 0; k < 10; ++k)
+    CHECK(properties::same_subdivision(in, first, mesh_of(p, random_diagonals())).empty());
+  auto regions = oracle::brute_force_delaunay_regions(p);
+  CHECK(regions.size() == N * N);
+  CHECK(properties::same_subdivision(in, first, mesh_of(p, oracle::fan_triangulate(regions)))
+            .empty());
+}
+
+TEST_CASE("same-subdivision agrees with the brute-force oracle on random inputs",
+          "[properties][same-subdivision]") {
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 150; ++trial) {
+    std::uniform_int_distribution<int> coord(0, 2 + trial % 8), count(3, 30);
+    std::vector<Point> p(count(rng));
+    for (auto& q : p) q = {double(coord(rng)), double(coord(rng))};
+    auto in = points_input(p);
+    Mesh ours = mesh_of(p, delaunay_of(p));
+    Mesh oracle_mesh = mesh_of(p, oracle::fan_triangulate(oracle::brute_force_delaunay_regions(p)));
+    auto r = check_as(in, oracle_mesh);
+    INFO(dump(r));
+    CHECK(r.ok());
+    auto v = properties::same_subdivision(in, ours, oracle_mesh);
+    INFO(dump(v));
+    CHECK(v.empty());
+    // And a non-Delaunay triangulation of the same points differs, when there is one.
+    Mesh sweep = mesh_of(p, sweep_triangulation(p));
+    bool sweep_delaunay = check_as(in, sweep).ok();
+    CHECK(properties::same_subdivision(in, sweep, oracle_mesh).empty() == sweep_delaunay);
+  }
+}

@@ -1,0 +1,167 @@
+// valid: the triangles are an embedding — no overlap, no gap — of a convex polygon (point sets)
+// or of a polygonal region with holes (PSLGs), established from exact local checks and one
+// exact global check of the boundary.
+//
+// WHY THE CHECKS BELOW IMPLY "NO OVERLAP, NO GAP". For a point p on no edge, let D(p) be the
+// number of triangles whose interior contains p.
+//  (1) A strictly counter-clockwise triangle t (orient2d > 0, exact) has winding number
+//      wind(∂t, p) = 1 for p inside t and 0 outside. Winding numbers add over 1-chains, so
+//      D(p) = Σ_t wind(∂t, p) = wind(Σ_t ∂t, p).
+//  (2) In the chain Σ_t ∂t a directed edge a→b cancels its reverse b→a. When no directed edge
+//      occurs twice (checked; it also bounds every edge to two triangles), the chain is exactly
+//      the set of half-edges without a twin: the boundary half-edges.
+//  (3) When every vertex link is a single fan (checked), each boundary vertex has exactly one
+//      boundary half-edge in and one out, so the boundary half-edges form vertex-disjoint closed
+//      cycles C_1 … C_m, and D(p) = Σ_i wind(C_i, p).
+//  (4a) Point sets: m must be 1 and C_1 must turn left or straight (never back) at each vertex
+//      and through exactly one revolution (checked exactly, boundary.h convex_once): C_1 is the
+//      boundary of a convex polygon P traversed counter-clockwise, so D = 1 inside P, 0 outside.
+//  (4b) PSLGs: the cycles must be simple and pairwise disjoint (checked: no two boundary edges
+//      meet except consecutive ones at their shared vertex). By Jordan, wind(C_i, ·) is ±1 inside
+//      C_i (its orientation) and 0 outside, so D is constant on each face of the arrangement of
+//      the cycles; just left of C_i (where its triangles are) D = L_i and just right D = L_i − 1,
+//      with L_i = [C_i counter-clockwise] + Σ_{j≠i} wind(C_j, v) for any vertex v of C_i. Every
+//      face borders some cycle, so D ∈ {0, 1} everywhere iff L_i = 1 for all i (checked exactly).
+// Hence D ≤ 1 off the edges: the open triangles are pairwise disjoint (two open sets that meet,
+// meet in an open set, which holds points off every edge) — no overlap; and the closed triangles
+// cover exactly the closure of {D = 1}, i.e. P (4a) or the region the cycles bound (4b) — no gap
+// in it. No Euler-characteristic or disc argument is needed. What valid leaves to other
+// properties: that P is the input's convex hull (`hull`: its vertex cycle is the exact hull),
+// and that the region of (4b) is the domain (`domain`). The local checks also name culprits
+// the argument would only show exist (a bow-tie vertex, a repeated triangle).
+
+#include <algorithm>
+#include <cmath>
+
+#include "oracle/exact.h"
+#include "properties/boundary.h"
+#include "properties/checkers.h"
+#include "properties/input_points.h"
+
+namespace circumspect::properties::detail {
+namespace {
+
+const std::string kValid = "valid";
+
+// Layer 1. True when every triangle can be used as three in-range, distinct, finite vertices.
+bool check_indices(Context& ctx, Violations& out) {
+  const auto& tris = ctx.mesh.triangles;
+  const std::size_t V = ctx.mesh.vertices.size();
+  ctx.used.assign(V, 0);
+  bool ok = true;
+  for (uint32_t t = 0; t < tris.size(); ++t) {
+    const Triangle& tri = tris[t];
+    bool in_range = true;
+    for (uint32_t v : tri)
+      if (v >= V) {
+        out.add(kValid, {t}, {},
+                tri_text(t, tri) + ": vertex index " + std::to_string(v) + " out of range (" +
+                    std::to_string(V) + " vertices)");
+        in_range = ok = false;
+      }
+    if (!in_range) continue;
+    for (uint32_t v : tri) ctx.used[v] = 1;
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+      out.add(kValid, {t}, {tri[0], tri[1], tri[2]},
+              tri_text(t, tri) + " repeats a vertex (zero area)");
+      ok = false;
+    }
+  }
+  for (uint32_t v = 0; v < V; ++v)
+    if (ctx.used[v] && (!std::isfinite(ctx.at(v).x) || !std::isfinite(ctx.at(v).y))) {
+      out.add(kValid, {}, {v}, "vertex " + std::to_string(v) + " has a non-finite coordinate");
+      ok = false;
+    }
+  return ok;
+}
+
+// The cycle through the lexicographically least used vertex: in any embedding it is extreme,
+// so on the boundary of the unbounded face.
+std::size_t outer_cycle(const Context& ctx) {
+  uint32_t least = kNone;
+  for (uint32_t v = 0; v < ctx.used.size(); ++v)
+    if (ctx.used[v] && (least == kNone || lex_less(ctx.at(v), ctx.at(least)))) least = v;
+  for (std::size_t c = 0; c < ctx.cycles.size(); ++c)
+    for (uint32_t v : ctx.cycles[c].vertices)
+      if (v == least) return c;
+  return SIZE_MAX;
+}
+
+std::vector<uint32_t> cycle_triangles(const Cycle& c) {
+  std::vector<uint32_t> t;
+  for (uint32_t h : c.halfedges) t.push_back(Topology::triangle_of(h));
+  return t;
+}
+
+// (4a): one cycle, convex, counter-clockwise, once around.
+void check_point_set_boundary(const Context& ctx, Violations& out) {
+  for (std::size_t c = 0; c < ctx.cycles.size(); ++c) {
+    if (c == ctx.outer) continue;
+    const Cycle& cy = ctx.cycles[c];
+    out.add(kValid, cycle_triangles(cy), cy.vertices,
+            "gap: a second boundary cycle of " + std::to_string(cy.vertices.size()) +
+                " edges through vertex " + std::to_string(cy.vertices[0]) + " (" +
+                std::to_string(ctx.cycles.size()) + " boundary cycles)");
+  }
+  if (ctx.outer == SIZE_MAX) return;
+  const Cycle& outer = ctx.cycles[ctx.outer];
+  if (auto defect = convex_once(ctx.mesh.vertices, outer))
+    out.add(kValid, cycle_triangles(outer), {defect->vertex},
+            defect->reason + " (the triangles overlap or leave a gap)");
+}
+
+// (4b): simple, pairwise disjoint cycles with L_i = 1.
+void check_region_boundary(const Context& ctx, Violations& out) {
+  const auto& pts = ctx.mesh.vertices;
+  if (auto contact = first_contact(pts, ctx.cycles)) {
+    const auto& [e, f] = *contact;
+    const Cycle &ce = ctx.cycles[e.cycle], &cf = ctx.cycles[f.cycle];
+    uint32_t a = ce.vertices[e.index], b = cf.vertices[f.index];
+    out.add(kValid,
+            {Topology::triangle_of(ce.halfedges[e.index]),
+             Topology::triangle_of(cf.halfedges[f.index])},
+            {a, ce.vertices[(e.index + 1) % ce.vertices.size()], b,
+             cf.vertices[(f.index + 1) % cf.vertices.size()]},
+            "boundary edges from vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                " meet (the boundary is not simple: overlap)");
+    return;  // L_i is only meaningful for disjoint simple cycles
+  }
+  for (std::size_t i = 0; i < ctx.cycles.size(); ++i) {
+    const Cycle& ci = ctx.cycles[i];
+    int left = simple_orientation(pts, ci) > 0 ? 1 : 0;
+    for (std::size_t j = 0; j < ctx.cycles.size(); ++j) {
+      bool on = false;
+      if (j != i) left += winding(pts, ctx.cycles[j], pts[ci.vertices[0]], on);
+    }
+    if (left != 1)
+      out.add(kValid, cycle_triangles(ci), ci.vertices,
+              "triangles along the boundary cycle through vertex " +
+                  std::to_string(ci.vertices[0]) + " are covered " + std::to_string(left) +
+                  " times (overlap)");
+  }
+}
+
+}  // namespace
+
+void check_valid(Context& ctx, Violations& out) {
+  ctx.level = Level::broken;
+  if (!check_indices(ctx, out)) return;
+  ctx.topology.emplace(ctx.mesh.triangles, ctx.mesh.vertices.size());
+  ctx.level = Level::indexed;
+  if (!check_structure(ctx, out)) return;
+  ctx.level = Level::manifold;
+  ctx.cycles = trace_cycles(*ctx.topology);
+  const std::size_t before = out.count(kValid);
+  if (!ctx.mesh.triangles.empty()) {
+    ctx.outer = outer_cycle(ctx);
+    if (ctx.outer == SIZE_MAX)
+      out.add(kValid, {}, {}, "the least vertex is not on the boundary (overlap)");
+    if (ctx.pslg)
+      check_region_boundary(ctx, out);
+    else
+      check_point_set_boundary(ctx, out);
+  }
+  if (out.count(kValid) == before) ctx.level = Level::embedded;
+}
+
+}  // namespace circumspect::properties::detail
