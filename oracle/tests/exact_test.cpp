@@ -174,3 +174,50 @@ TEST_CASE("oracle filter never contradicts the exact path", "[oracle]") {
             detail::exact_incircle(p[0], p[1], p[2], p[3]));
   }
 }
+
+TEST_CASE("oracle 128-bit shortcut agrees with cpp_int at and across its bit budgets", "[oracle]") {
+  namespace detail = circumspect::oracle::detail;
+  std::mt19937_64 rng(5);
+  // Integers of up to `bits` bits times one random power of two: the shortcut applies up to 29
+  // bits (incircle) and 62 bits (orient2d) and must hand over to cpp_int beyond.
+  for (int bits : {3, 28, 29, 30, 31, 61, 62, 63}) {
+    std::uniform_int_distribution<int64_t> coord(-(int64_t{1} << (bits - 1)),
+                                                 (int64_t{1} << (bits - 1)) - 1);
+    std::uniform_int_distribution<int> tiny(-2, 2);
+    for (int i = 0; i < 3000; ++i) {
+      int k = int(rng() % 200) - 100;
+      Point p[4];
+      for (auto& q : p) {
+        // Mostly extreme values, with some near-equal ones so that zero signs occur.
+        int64_t x = (i % 3 == 0) ? (int64_t{1} << (bits - 1)) - 1 - tiny(rng) : coord(rng);
+        int64_t y = (i % 5 == 0) ? x : coord(rng);
+        // Keep 53-bit mantissas exact: drop low bits of wider integers.
+        if (bits > 53) { x >>= (bits - 53); y >>= (bits - 53); }
+        q = {std::ldexp(double(x), k), std::ldexp(double(y), k)};
+      }
+      REQUIRE(detail::exact_orient2d(p[0], p[1], p[2]) == detail::exact_orient2d_bigint(p[0], p[1], p[2]));
+      REQUIRE(detail::exact_incircle(p[0], p[1], p[2], p[3]) ==
+              detail::exact_incircle_bigint(p[0], p[1], p[2], p[3]));
+      REQUIRE(detail::exact_orient3d_lifted(p[0], p[1], p[2], p[3]) ==
+              detail::exact_incircle_bigint(p[0], p[1], p[2], p[3]));
+    }
+  }
+  // Mixed exponents: a 53-bit integer beside a small dyadic 2^-s, so the common-exponent
+  // integers have about 53 + s bits, from well inside to well past the orient2d budget.
+  std::uniform_int_distribution<int64_t> wide(int64_t{1} << 51, (int64_t{1} << 53) - 1);
+  for (int s = 0; s < 20; ++s)
+    for (int i = 0; i < 500; ++i) {
+      double big = double(wide(rng)), small = std::ldexp(double(1 + rng() % 7), -s);
+      Point p[4] = {{big, small}, {small, big}, {-big, small}, {big - 2, small + 1}};
+      if (i % 2) p[2] = {2 * big, 2 * small};  // collinear with p[0] and the origin only
+      REQUIRE(detail::exact_orient2d(p[0], p[1], p[2]) == detail::exact_orient2d_bigint(p[0], p[1], p[2]));
+      REQUIRE(detail::exact_incircle(p[0], p[1], p[2], p[3]) ==
+              detail::exact_incircle_bigint(p[0], p[1], p[2], p[3]));
+    }
+  // The largest incircle magnitudes the shortcut takes: corners of the 2^29 box.
+  double m = 0x1p29 - 1;
+  Point a{m, m}, b{-m, m}, c{-m, -m}, d{m, -m};
+  CHECK(detail::exact_incircle(a, b, c, d) == 0);
+  CHECK(detail::exact_incircle(a, b, c, {m - 1, -m}) == 1);
+  CHECK(detail::exact_incircle(a, b, c, {m + 1, -m}) == -1);
+}
