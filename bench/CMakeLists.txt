@@ -4,3 +4,7 @@ find_package(CGAL REQUIRED)
 add_executable(bench_predicates predicates_bench.cpp)
 target_link_libraries(bench_predicates PRIVATE circumspect::predicates circumspect::oracle CGAL::CGAL)
 circumspect_warnings(bench_predicates)
+
+add_executable(bench_check check_bench.cpp)
+target_link_libraries(bench_check PRIVATE circumspect::properties circumspect::peers circumspect::fuzz)
+circumspect_warnings(bench_check)

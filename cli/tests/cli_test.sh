@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# Command-line contract tests (CLI.md): exit statuses, `FILE:LINE: reason` for every kind of bad
+# input, and the subcommands' output. Usage: cli_test.sh CIRCUMSPECT_BINARY SOURCE_DIR
+set -u
+bin=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# expect STATUS STDERR_SUBSTRING -- COMMAND...: runs COMMAND, checks its status and its stderr.
+expect() {
+  local status=$1 needle=$2
+  shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$status" ]; then
+    fail "$* : exit $got, wanted $status; stderr: $(head -c 300 "$tmp/err")"
+  elif [ -n "$needle" ] && ! grep -qF -- "$needle" "$tmp/err"; then
+    fail "$* : stderr lacks '$needle'; it says: $(head -c 300 "$tmp/err")"
+  else
+    pass
+  fi
+}
+
+# A valid mesh for the input errors to be found before: the input is read first.
+printf '3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n' >"$tmp/tri.node"
+printf '1 3 0\n1 1 2 3\n' >"$tmp/tri.ele"
+
+# bad NAME CONTENT LINE REASON: CONTENT (printf format) in NAME must fail as NAME:LINE: REASON,
+# with exit status 2, from both `check` and `triangulate`.
+bad() {
+  local name=$1 content=$2 line=$3 reason=$4
+  printf -- "$content" >"$tmp/$name"
+  expect 2 "$tmp/$name:$line: $reason" -- "$bin" check "$tmp/$name" "$tmp/tri"
+  expect 2 "$tmp/$name:$line: $reason" -- "$bin" triangulate --impl cgal "$tmp/$name" "$tmp/out-$name"
+}
+
+bad nan.node '2 2 0 0\n1 0 0\n2 nan 1\n' 3 "vertex 2: non-finite coordinate 'nan'"
+bad inf.node '1 2 0 0\n1 -inf 0\n' 2 "vertex 1: non-finite coordinate '-inf'"
+bad overflow.node '1 2 0 0\n1 1e400 0\n' 2 "vertex 1: non-finite coordinate '1e400' (out of range)"
+bad missing-field.node '2 2 0 0\n1 0 0\n2 1\n' 3 "vertex 2: expected 2 coordinates, found 1"
+bad extra-field.node '1 2 0 0\n1 0 0 7\n' 2 "vertex 1: expected 3 fields, found 4"
+bad huge-count.node '1000000000000 2 0 0\n1 0 0\n' 1 "header claims 1000000000000 vertices; the file can hold at most"
+bad negative-count.node '-3 2 0 0\n' 1 "negative vertex count -3"
+bad dimension-3.node '1 3 0 0\n1 0 0 0\n' 1 "dimension must be 2, found 3"
+bad duplicate-index.node '3 2 0 0\n1 0 0\n2 1 0\n2 1 1\n' 4 "duplicate vertex index 2 (first at line 3)"
+bad gap.node '2 2 0 0\n1 0 0\n3 1 0\n' 3 "vertex index gap: expected 2, found 3"
+bad truncated.node '3 2 0 0\n1 0.000000 0.000000\n2 1.000000 0.000000\n' 3 "file ended after 2 of 3 vertices"
+bad junk.node '\001\377\376garbage' 1 "unexpected character 0x01"
+bad empty.node '' 0 "empty file"
+bad not-integer.node '2.5 2 0 0\n' 1 "vertex count: expected an integer, found '2.5'"
+bad segment-range.poly '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n2 0\n1 1 2\n2 3 9\n0\n' 8 "segment 2: vertex index 9 out of range [1, 4]"
+bad segment-truncated.poly '3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n' 4 "file ended before the segments section"
+bad json-syntax.json '{"points": [[0, 0],\n [1, 0]\n [0, 1]]}\n' 3 "expected ',' or ']' after a point, found '['"
+bad json-nan.json '[[0, 0], [NaN, 1], [0, 1]]' 1 "point 1: non-finite coordinate 'NaN'"
+bad off-header.off 'PLY\n3 0 0\n' 1 "expected 'OFF' header, found 'PLY'"
+bad unknown.txt '1 2 3\n' 0 "unsupported extension '.txt'; supported: .node, .poly, .off, .json"
+expect 2 "$tmp/missing.node:0: cannot be opened" -- "$bin" check "$tmp/missing.node" "$tmp/tri"
+
+# Mesh errors are input errors too.
+printf '1 3 0\n1 1 2 9\n' >"$tmp/badmesh.ele"
+cp "$tmp/tri.node" "$tmp/badmesh.node"
+expect 2 "$tmp/badmesh.ele:2: triangle 1: vertex index 9 out of range [1, 3]" -- "$bin" check "$tmp/tri.node" "$tmp/badmesh"
+
+# Valid unusual input: CRLF line ends, hexadecimal floats, zero-based indices, a comment.
+printf '# zero-based\r\n3 2 0 0\r\n0 0x0p+0 0\r\n1 0x1p0 0 # trailing comment\r\n2 0 0x1.0p0\r\n' >"$tmp/crlf.node"
+expect 0 "" -- "$bin" triangulate --impl cgal "$tmp/crlf.node" "$tmp/crlf-mesh"
+expect 0 "" -- "$bin" check "$tmp/crlf.node" "$tmp/crlf-mesh"
+grep -qx OK "$tmp/out" && pass || fail "check of crlf.node did not print OK"
+
+# Usage errors are status 2; --help and --version are 0.
+expect 2 "" -- "$bin"
+expect 2 "" -- "$bin" frobnicate
+expect 2 "" -- "$bin" check --expect nonsense "$tmp/tri.node" "$tmp/tri"
+expect 2 "" -- "$bin" triangulate --kernel fuzzy "$tmp/tri.node" "$tmp/x"
+expect 2 "no implementation named 'nope'" -- "$bin" triangulate --impl nope "$tmp/tri.node" "$tmp/x"
+expect 0 "" -- "$bin" --help
+expect 0 "" -- "$bin" --version
+grep -q '^circumspect [0-9]' "$tmp/out" && pass || fail "--version printed: $(cat "$tmp/out")"
+
+# impls: NAME<TAB>KIND<TAB>description, KIND one of dt cdt refine peer.
+expect 0 "" -- "$bin" impls
+if awk -F'\t' 'NF != 3 || $2 !~ /^(dt|cdt|refine|peer)$/ { bad = 1 } END { exit bad }' "$tmp/out" &&
+   grep -q "^cgal	peer	" "$tmp/out"; then pass; else fail "impls output: $(cat "$tmp/out")"; fi
+
+# gen: every family writes a readable input that cgal triangulates and check certifies.
+expect 0 "" -- "$bin" gen --list
+for family in $(cut -f1 "$tmp/out"); do
+  expect 0 "" -- "$bin" gen "$family" --n 60 --seed 5 -o "$tmp/g-$family.node"
+  expect 0 "" -- "$bin" triangulate --impl cgal "$tmp/g-$family.node" "$tmp/g-$family"
+  expect 0 "" -- "$bin" check "$tmp/g-$family.node" "$tmp/g-$family"
+done
+expect 2 "no family named 'nope'" -- "$bin" gen nope -o "$tmp/x.node"
+
+# A finding is status 1: a mesh with one triangle turned clockwise.
+printf '1 3 0\n1 1 3 2\n' >"$tmp/cw.ele"
+cp "$tmp/tri.node" "$tmp/cw.node"
+expect 1 "" -- "$bin" check "$tmp/tri.node" "$tmp/cw"
+tail -n 1 "$tmp/out" | grep -q '^FAIL [0-9]* violations$' && pass || fail "last line of a failing check: $(tail -n 1 "$tmp/out")"
+grep -q '^valid: ' "$tmp/out" && pass || fail "no 'valid:' violation line for a clockwise triangle"
+expect 1 "" -- "$bin" check --json "$tmp/tri.node" "$tmp/cw"
+grep -q '"property": "valid"' "$tmp/out" && pass || fail "--json lacks the valid violation"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

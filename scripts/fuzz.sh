@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Fuzzes every libFuzzer target for SECONDS each (default 20), starting from corpus/<target>/.
+#   scripts/fuzz.sh [SECONDS] [TARGET...]
+# New coverage goes to a scratch corpus, not into corpus/: a finding is shrunk, understood and
+# committed by hand, with a test (DEVELOPERS.md habits). A finding leaves its crash file in
+# $CIRCUMSPECT_FUZZ_BUILD_DIR/findings/ and makes this script exit 1.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+fuzz_build=${CIRCUMSPECT_FUZZ_BUILD_DIR:-$root/build-fuzz}
+seconds=${1:-20}
+shift || true
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  targets=()
+  for dir in "$root"/corpus/fuzz_*/; do targets+=("$(basename "$dir")"); done
+fi
+findings="$fuzz_build/findings"
+mkdir -p "$findings"
+status=0
+for target in "${targets[@]}"; do
+  binary="$fuzz_build/fuzz/$target"
+  if [ ! -x "$binary" ]; then
+    echo "fuzz.sh: $binary is not built" >&2
+    exit 2
+  fi
+  scratch=$(mktemp -d)
+  echo "-- $target: ${seconds}s"
+  if ! "$binary" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=4096 \
+      -artifact_prefix="$findings/$target-" "$scratch" "$root/corpus/$target" \
+      >"$fuzz_build/$target.log" 2>&1; then
+    echo "FINDING in $target (log: $fuzz_build/$target.log):"
+    grep -E "FINDING|ERROR|SUMMARY|Test unit written" "$fuzz_build/$target.log" | head -20
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|cov:" "$fuzz_build/$target.log" | tail -2
+  fi
+  rm -rf "$scratch"
+done
+exit $status
