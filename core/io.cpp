@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <fstream>
+#include <limits>
 #include <system_error>
 
 #include "core/detail/triangle_format.h"
@@ -150,8 +151,11 @@ Mesh read_mesh(const std::filesystem::path& base_or_file) {
       detail::parse_node(read_file_text(node_path), node_path.string());
   const fs::path ele_path = with_suffix(base, ".ele");
   Mesh mesh;
-  mesh.triangles =
-      parse_ele_text(read_file_text(ele_path), ele_path.string(), node.points.size(), node.base);
+  // Corners are read as any addressable index, not checked against the .node's count: a mesh
+  // that names a vertex it does not have is a triangulator's wrong answer, which `check`
+  // reports as a violation of `valid` (a finding), not an unreadable file.
+  mesh.triangles = parse_ele_text(read_file_text(ele_path), ele_path.string(),
+                                  std::numeric_limits<uint32_t>::max(), node.base);
   if (const fs::path poly_path = with_suffix(base, ".poly"); fs::exists(poly_path)) {
     mesh.segments = read_mesh_segments(poly_path, node);
   }

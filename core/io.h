@@ -45,6 +45,7 @@ Input read_input(const std::filesystem::path& path);
 
 // Reads a mesh: BASE.node (vertices), BASE.ele (triangles, in the .node's index base) and, when
 // it exists, BASE.poly (constrained subsegments). BASE may be given with or without extension.
+// Triangle corners beyond the .node's vertices are read as they are, for the checkers to flag.
 Mesh read_mesh(const std::filesystem::path& base);
 
 // --- Writers ------------------------------------------------------------------------------

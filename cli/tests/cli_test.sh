@@ -62,10 +62,10 @@ bad off-header.off 'PLY\n3 0 0\n' 1 "expected 'OFF' header, found 'PLY'"
 bad unknown.txt '1 2 3\n' 0 "unsupported extension '.txt'; supported: .node, .poly, .off, .json"
 expect 2 "$tmp/missing.node:0: cannot be opened" -- "$bin" check "$tmp/missing.node" "$tmp/tri"
 
-# Mesh errors are input errors too.
-printf '1 3 0\n1 1 2 9\n' >"$tmp/badmesh.ele"
+# An unreadable mesh is an input error; a mesh naming a vertex it does not have is a finding.
+printf '1 3 0\n1 1 2 x\n' >"$tmp/badmesh.ele"
 cp "$tmp/tri.node" "$tmp/badmesh.node"
-expect 2 "$tmp/badmesh.ele:2: triangle 1: vertex index 9 out of range [1, 3]" -- "$bin" check "$tmp/tri.node" "$tmp/badmesh"
+expect 2 "$tmp/badmesh.ele:2: triangle 1: expected an integer vertex index, found 'x'" -- "$bin" check "$tmp/tri.node" "$tmp/badmesh"
 
 # Valid unusual input: CRLF line ends, hexadecimal floats, zero-based indices, a comment.
 printf '# zero-based\r\n3 2 0 0\r\n0 0x0p+0 0\r\n1 0x1p0 0 # trailing comment\r\n2 0 0x1.0p0\r\n' >"$tmp/crlf.node"
@@ -105,6 +105,52 @@ tail -n 1 "$tmp/out" | grep -q '^FAIL [0-9]* violations$' && pass || fail "last 
 grep -q '^valid: ' "$tmp/out" && pass || fail "no 'valid:' violation line for a clockwise triangle"
 expect 1 "" -- "$bin" check --json "$tmp/tri.node" "$tmp/cw"
 grep -q '"property": "valid"' "$tmp/out" && pass || fail "--json lacks the valid violation"
+
+# Broken meshes, each flagged by name (exit 1), and correct unusual ones (exit 0).
+# mesh NAME "x y;x y;..." "a b c;a b c;..." writes NAME.node/.ele (1-based).
+mesh() {
+  local name=$1 IFS=';'
+  local -a vs=($2) ts=($3)
+  { echo "${#vs[@]} 2 0 0"; local i=1; for v in "${vs[@]}"; do echo "$i $v"; i=$((i + 1)); done; } >"$tmp/$name.node"
+  { echo "${#ts[@]} 3 0"; local j=1; for t in "${ts[@]}"; do [ -n "$t" ] && echo "$j $t"; j=$((j + 1)); done; } >"$tmp/$name.ele"
+  [ -n "$3" ] || echo "0 3 0" >"$tmp/$name.ele"
+}
+# flagged INPUT MESH PROPERTY: check must fail with a "PROPERTY:" line.
+flagged() {
+  expect 1 "" -- "$bin" check "$tmp/$1.node" "$tmp/$2"
+  grep -q "^$3: " "$tmp/out" && pass || fail "$2: no '$3:' violation in: $(head -c 400 "$tmp/out")"
+}
+square="0 0;2 0;2 2;0 2;1 1"
+mesh sq "$square" "1 2 5;2 3 5;3 4 5;4 1 5"
+expect 0 "" -- "$bin" check "$tmp/sq.node" "$tmp/sq"
+mesh clockwise "$square" "1 5 2;2 3 5;3 4 5;4 1 5";            flagged sq clockwise valid
+mesh repeated "$square" "1 2 5;2 3 5;3 4 5;4 1 5;5 1 2";        flagged sq repeated valid
+mesh gap "$square" "1 2 5;2 3 5;4 1 5";                         flagged sq gap valid
+mesh overlap "$square" "1 2 5;2 3 5;3 4 5;4 1 5;1 2 3";         flagged sq overlap valid
+mesh outofrange "$square" "1 2 5;2 3 5;3 4 5;4 1 9";            flagged sq outofrange valid
+mesh nohullvertex "$square" "1 2 5;1 5 4";                     flagged sq nohullvertex hull
+mesh nocentre "$square" "1 2 3;1 3 4";                          flagged sq nocentre vertices
+mesh steiner "$square;1 0.5" "1 2 6;2 5 6;2 3 5;3 4 5;4 1 5;1 6 5"; flagged sq steiner vertices
+edge="0 0;1 0;2 0;2 2;0 2;1 1"
+mesh e "$edge" "1 2 6;2 3 6;3 4 6;4 5 6;5 1 6"
+expect 0 "" -- "$bin" check "$tmp/e.node" "$tmp/e"
+mesh flat "$edge" "1 2 6;2 3 6;3 4 6;4 5 6;5 1 6;1 3 2";       flagged e flat valid
+kite="0 0;2 -1;4 0;2 1"
+mesh k "$kite" "1 2 4;2 3 4"
+expect 0 "" -- "$bin" check "$tmp/k.node" "$tmp/k"
+mesh flipped "$kite" "1 2 3;1 3 4";                             flagged k flipped delaunay
+# Both diagonals of four cocircular points are Delaunay.
+mesh c4 "0 0;2 0;2 2;0 2" "1 2 3;1 3 4"
+mesh c4alt "0 0;2 0;2 2;0 2" "1 2 4;2 3 4"
+expect 0 "" -- "$bin" check "$tmp/c4.node" "$tmp/c4"
+expect 0 "" -- "$bin" check "$tmp/c4.node" "$tmp/c4alt"
+# All collinear: no triangles is right, a flat triangle is not. Duplicates use their first copy.
+mesh line "0 0;1 1;3 3" ""
+expect 0 "" -- "$bin" check "$tmp/line.node" "$tmp/line"
+mesh lineflat "0 0;1 1;3 3" "1 2 3";                            flagged line lineflat valid
+mesh dup "0 0;2 0;0 2;2 0" "1 2 3"
+expect 0 "" -- "$bin" check "$tmp/dup.node" "$tmp/dup"
+mesh dupsecond "0 0;2 0;0 2;2 0" "1 4 3";                       flagged dup dupsecond vertices
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -165,9 +165,13 @@ TEST_CASE("read_mesh reads BASE.node, BASE.ele and an optional BASE.poly", "[io]
   write_file(dir / "m.1.poly", "0 2 0 0\n1 0\n1 0 4\n0\n");
   require_error([&] { read_mesh(dir / "m.1"); }, 3,
                 "segment 1: vertex index 4 out of range [0, 3]");
+  // A corner beyond the .node's vertices is read as it is: `check` flags it under `valid`.
+  std::filesystem::remove(dir / "m.1.poly");
   write_file(dir / "m.1.ele", "1 3 0\n1 0 1 4\n");
+  CHECK(read_mesh(dir / "m.1").triangles == std::vector<Triangle>{{0, 1, 4}});
+  write_file(dir / "m.1.ele", "1 3 0\n1 0 1 -1\n");
   require_error([&] { read_mesh(dir / "m.1"); }, 2,
-                "triangle 1: vertex index 4 out of range [0, 3]");
+                "triangle 1: vertex index -1 out of range [0, 4294967294]");
   require_error_containing([&] { read_mesh(dir / "absent"); }, 0, "cannot be opened");
 }
 
