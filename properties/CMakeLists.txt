@@ -8,6 +8,7 @@ circumspect_add_library(properties SOURCES
   euler.cpp
   hull.cpp
   input_points.cpp
+  local_mesh.cpp
   quality.cpp
   same_subdivision.cpp
   topology.cpp

@@ -38,25 +38,24 @@ bool upper(const Point& a, const Point& b) { return b.y > a.y || (b.y == a.y && 
 
 }  // namespace
 
-std::optional<CycleDefect> convex_once(const std::vector<Point>& pts, const Cycle& cycle) {
+std::optional<CycleDefect> convex_once(std::span<const Point> pts, const Cycle& cycle) {
   const auto& v = cycle.vertices;
   const std::size_t k = v.size();
-  if (k < 3) return CycleDefect{v.empty() ? 0 : v[0], "boundary cycle has fewer than 3 vertices"};
+  if (k < 3) return CycleDefect{v.empty() ? 0 : v[0], "boundary cycle shorter than 3, at vertex"};
   int revolutions = 0;
   for (std::size_t i = 0; i < k; ++i) {
     const Point& a = pts[v[(i + k - 1) % k]];
     const Point& b = pts[v[i]];
     const Point& c = pts[v[(i + 1) % k]];
     int turn = oracle::orient2d(a, b, c);
-    if (turn < 0)
-      return CycleDefect{v[i], "boundary turns right (reflex) at vertex " + std::to_string(v[i])};
+    if (turn < 0) return CycleDefect{v[i], "boundary turns right (reflex) at vertex"};
     if (turn == 0 && oracle::dot_sign(a, b, b, c) <= 0)
-      return CycleDefect{v[i], "boundary folds back at vertex " + std::to_string(v[i])};
+      return CycleDefect{v[i], "boundary folds back at vertex"};
     if (!upper(a, b) && upper(b, c)) ++revolutions;
   }
   if (revolutions != 1)
     return CycleDefect{v[0], "boundary winds " + std::to_string(revolutions) +
-                                 " times around (overlapping triangles)"};
+                                 " times around (overlapping triangles) from vertex"};
   return std::nullopt;
 }
 
@@ -78,7 +77,7 @@ bool folds(const Point& a, const Point& b, const Point& c) {
   return oracle::orient2d(a, b, c) == 0 && oracle::dot_sign(a, b, b, c) < 0;
 }
 
-bool touch(const std::vector<Point>& pts, const std::vector<Cycle>& cycles, const CycleEdge& e,
+bool touch(std::span<const Point> pts, const std::vector<Cycle>& cycles, const CycleEdge& e,
            const CycleEdge& f) {
   auto ends = [&](const CycleEdge& x) {
     const auto& v = cycles[x.cycle].vertices;
@@ -95,7 +94,7 @@ bool touch(const std::vector<Point>& pts, const std::vector<Cycle>& cycles, cons
 
 }  // namespace
 
-std::optional<std::pair<CycleEdge, CycleEdge>> first_contact(const std::vector<Point>& pts,
+std::optional<std::pair<CycleEdge, CycleEdge>> first_contact(std::span<const Point> pts,
                                                              const std::vector<Cycle>& cycles) {
   std::vector<Box> boxes;
   for (std::size_t c = 0; c < cycles.size(); ++c) {
@@ -146,18 +145,18 @@ int winding_of(std::size_t k, PointAt point, const Point& p, bool& on) {
 
 }  // namespace
 
-int winding(const std::vector<Point>& pts, const Cycle& cycle, const Point& p, bool& on_cycle) {
+int winding(std::span<const Point> pts, const Cycle& cycle, const Point& p, bool& on_cycle) {
   const auto& v = cycle.vertices;
   return winding_of(
       v.size(), [&](std::size_t i) -> const Point& { return pts[v[i]]; }, p, on_cycle);
 }
 
-int winding(const std::vector<Point>& polygon, const Point& p, bool& on_polygon) {
+int winding(std::span<const Point> polygon, const Point& p, bool& on_polygon) {
   return winding_of(
       polygon.size(), [&](std::size_t i) -> const Point& { return polygon[i]; }, p, on_polygon);
 }
 
-int simple_orientation(const std::vector<Point>& pts, const Cycle& cycle) {
+int simple_orientation(std::span<const Point> pts, const Cycle& cycle) {
   const auto& v = cycle.vertices;
   std::size_t m = 0;
   for (std::size_t i = 1; i < v.size(); ++i)

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,8 @@ namespace circumspect::properties::detail {
 std::vector<Cycle> trace_cycles(const Topology& topology);
 
 struct CycleDefect {
-  uint32_t vertex;  // where the test failed
-  std::string reason;
+  uint32_t vertex;     // where the test failed
+  std::string reason;  // ends with "at vertex": the caller appends the vertex's name
 };
 
 // Whether the closed polygon turns left or goes straight at every vertex (never turns back)
@@ -27,7 +28,7 @@ struct CycleDefect {
 // polygons with nonempty interior, traversed counter-clockwise, each vertex once. (A direction
 // that only turns left, by less than half a turn per vertex, passes the reference direction
 // (1, 0) once per revolution; that count is `revolutions`.)
-std::optional<CycleDefect> convex_once(const std::vector<Point>& pts, const Cycle& cycle);
+std::optional<CycleDefect> convex_once(std::span<const Point> pts, const Cycle& cycle);
 
 // Edge `index` of cycle `cycle`.
 struct CycleEdge {
@@ -35,20 +36,21 @@ struct CycleEdge {
 };
 // The first two edges, over all cycles, that share a point other than the common vertex of two
 // consecutive edges of one cycle. None ⇔ every cycle is a simple closed curve and the cycles are
-// pairwise disjoint. Edges are paired by overlapping bounding boxes (sweep in x).
-std::optional<std::pair<CycleEdge, CycleEdge>> first_contact(const std::vector<Point>& pts,
+// pairwise disjoint. Edges are paired by overlapping bounding boxes (sweep in x): near linear
+// for ordinary boundaries, quadratic when many boundary edges overlap in x.
+std::optional<std::pair<CycleEdge, CycleEdge>> first_contact(std::span<const Point> pts,
                                                              const std::vector<Cycle>& cycles);
 
 // Winding number of the cycle around p (exact crossing rule); `on_cycle` is set when p lies on
 // one of its edges, and the winding number is then meaningless.
-int winding(const std::vector<Point>& pts, const Cycle& cycle, const Point& p, bool& on_cycle);
+int winding(std::span<const Point> pts, const Cycle& cycle, const Point& p, bool& on_cycle);
 
 // The same for a polygon given by its points.
-int winding(const std::vector<Point>& polygon, const Point& p, bool& on_polygon);
+int winding(std::span<const Point> polygon, const Point& p, bool& on_polygon);
 
 // Orientation of a simple cycle: the turn at its lexicographically least vertex (nonzero for a
 // simple polygon: both neighbours lie in the open half-plane right of it or straight above, so
 // a straight turn would fold the polygon back on itself). +1 CCW, −1 CW.
-int simple_orientation(const std::vector<Point>& pts, const Cycle& cycle);
+int simple_orientation(std::span<const Point> pts, const Cycle& cycle);
 
 }  // namespace circumspect::properties::detail

@@ -17,6 +17,11 @@
 //                failure `domain`, which reasons about the covered region, is skipped.
 //   4. the rest  each selected property.
 //
+// Cost: O(n log n) time and flat arrays (about 350 bytes a vertex at peak). The mesh is
+// renumbered internally along a space-filling curve (local_mesh.h), so the cost does not
+// depend on how the triangulator numbered vertices or ordered triangles; reports use the
+// caller's numbers.
+//
 // Property names (exact strings, as CLI.md prints them): valid, vertices, euler, hull, delaunay,
 // constrained-delaunay, constraints, domain, min-angle, max-area, same-subdivision.
 
@@ -47,6 +52,10 @@ struct Expect {
   Expectation kind = Expectation::dt;
   double min_angle_deg = 0;  // 0 = no bound; otherwise 0 < bound < 180
   double max_area = 0;       // 0 = no bound
+  // PSLGs (as core/options.h): by default, as Triangle without -c, the domain excludes what is
+  // reachable from the outside without crossing a segment; with keep_convex_hull it is the whole
+  // convex hull. Either way holes are removed, and an input without segments keeps its hull.
+  bool keep_convex_hull = false;
 };
 
 struct Report {

@@ -17,13 +17,14 @@ const std::string kConstraints = "constraints";
 
 // The neighbour of v on (v, b] and on the line a→b, or kNone. A neighbour of v is the far end of
 // an outgoing half-edge or the apex of one (the apex covers the last vertex of an open fan).
+// Local numbers, like everything traced here.
 uint32_t step(const Context& ctx, uint32_t v, const Point& a, const Point& b, const Along& along) {
   const Topology& topo = *ctx.topology;
   uint32_t found = kNone;
   topo.for_each_out(v, [&](uint32_t h) {
     for (uint32_t w : {topo.dest(h), topo.apex(h)}) {
-      const Point& p = ctx.at(w);
-      if (found == kNone && along.before(ctx.at(v), p) && !along.before(b, p) &&
+      const Point& p = ctx.lp(w);
+      if (found == kNone && along.before(ctx.lp(v), p) && !along.before(b, p) &&
           oracle::orient2d(a, b, p) == 0)
         found = w;
     }
@@ -31,20 +32,27 @@ uint32_t step(const Context& ctx, uint32_t v, const Point& a, const Point& b, co
   return found;
 }
 
-// Why no chain leaves v toward b: the triangle at v whose corner contains the direction to b,
-// and its opposite edge, which then crosses the segment.
-MissingSegment diagnose(const Context& ctx, uint32_t s, uint32_t v, uint32_t a, uint32_t b) {
+// Why no chain leaves v toward pb: the triangle at v whose corner contains the direction to pb,
+// and its opposite edge, which then crosses the segment. a, b are the segment's original
+// vertex numbers, v local (kNone when the walk could not start: a unused).
+MissingSegment diagnose(const Context& ctx, uint32_t s, uint32_t v, uint32_t a, uint32_t b,
+                        const Point& pb) {
   const Topology& topo = *ctx.topology;
   std::string name = "segment " + std::to_string(s) + " (" + std::to_string(a) + ", " +
                      std::to_string(b) + ") is missing: ";
+  if (v == kNone)
+    return {s, {}, {a, b}, name + "vertex " + std::to_string(a) + " is in no triangle"};
   MissingSegment m{
-      s, {}, {a, b, v}, name + "no edge leaves vertex " + std::to_string(v) + " along it"};
+      s, {}, {a, b, ctx.vid(v)}, name + "no edge leaves vertex " + ctx.vname(v) + " along it"};
   bool found = false;
   topo.for_each_out(v, [&](uint32_t h) {
     uint32_t p = topo.dest(h), q = topo.apex(h);
-    if (!found && oracle::orient2d(ctx.at(v), ctx.at(p), ctx.at(b)) > 0 &&
-        oracle::orient2d(ctx.at(v), ctx.at(q), ctx.at(b)) < 0) {
-      m = {s, {Topology::triangle_of(h)}, {a, b, p, q}, name + edge_text(p, q) + " crosses it"};
+    if (!found && oracle::orient2d(ctx.lp(v), ctx.lp(p), pb) > 0 &&
+        oracle::orient2d(ctx.lp(v), ctx.lp(q), pb) < 0) {
+      m = {s,
+           {ctx.tid(Topology::triangle_of(h))},
+           {a, b, ctx.vid(p), ctx.vid(q)},
+           name + ctx.ename(p, q) + " crosses it"};
       found = true;
     }
   });
@@ -70,8 +78,8 @@ bool meets_open_triangle(const Point& p, const Point& q, const Point& a, const P
 }  // namespace
 
 bool touches_interior(const Context& ctx, const Point& p, const Point& q) {
-  for (const Triangle& t : ctx.mesh.triangles) {
-    const Point &a = ctx.at(t[0]), &b = ctx.at(t[1]), &c = ctx.at(t[2]);
+  for (const Triangle& t : ctx.ltriangles()) {
+    const Point &a = ctx.lp(t[0]), &b = ctx.lp(t[1]), &c = ctx.lp(t[2]);
     if (std::max({a.x, b.x, c.x}) < std::min(p.x, q.x) ||
         std::min({a.x, b.x, c.x}) > std::max(p.x, q.x) ||
         std::max({a.y, b.y, c.y}) < std::min(p.y, q.y) ||
@@ -96,16 +104,20 @@ std::vector<MissingSegment> trace_constraints(Context& ctx) {
     // A point, or a mesh with fewer vertices than the input (`vertices` reports that).
     if (a == b || std::max(a, b) >= ctx.mesh.vertices.size()) continue;
     const Point &pa = ctx.at(a), &pb = ctx.at(b);
+    const uint32_t la = ctx.local->local_of[a], lb = ctx.local->local_of[b];  // kNone: unused
     Along along(pa, pb);
     std::vector<uint64_t> chain;
-    uint32_t v = a;
-    while (v != b && v != kNone) {
+    uint32_t v = la;
+    while (v != kNone && v != lb) {
       uint32_t w = step(ctx, v, pa, pb, along);
       if (w != kNone) chain.push_back(edge_key(v, w));
-      if (w == kNone && touches_interior(ctx, pa, pb)) missing.push_back(diagnose(ctx, s, v, a, b));
+      if (w == kNone && touches_interior(ctx, pa, pb))
+        missing.push_back(diagnose(ctx, s, v, a, b, pb));
       v = w;
     }
-    if (v == b) chains.edges.insert(chains.edges.end(), chain.begin(), chain.end());
+    if (v == kNone && la == kNone && touches_interior(ctx, pa, pb))
+      missing.push_back(diagnose(ctx, s, kNone, a, b, pb));
+    if (v != kNone && v == lb) chains.edges.insert(chains.edges.end(), chain.begin(), chain.end());
   }
   std::sort(chains.edges.begin(), chains.edges.end());
   chains.edges.erase(std::unique(chains.edges.begin(), chains.edges.end()), chains.edges.end());
@@ -128,9 +140,13 @@ void check_mesh_segments(const Context& ctx, Violations& out) {
                        std::to_string(v) + ")";
     if (u >= V || v >= V) {
       out.add(kConstraints, {}, {}, name + " has a vertex index out of range");
-    } else if (ctx.topology->find(u, v) == kNone && ctx.topology->find(v, u) == kNone) {
+      continue;
+    }
+    const uint32_t lu = ctx.local->local_of[u], lv = ctx.local->local_of[v];
+    const Topology& topo = *ctx.topology;
+    if (lu == kNone || lv == kNone || (topo.find(lu, lv) == kNone && topo.find(lv, lu) == kNone)) {
       out.add(kConstraints, {}, {u, v}, name + " is not an edge of the mesh");
-    } else if (!ctx.chains->contains(u, v)) {
+    } else if (!ctx.chains->contains(lu, lv)) {
       out.add(kConstraints, {}, {u, v}, name + " does not lie on any input segment");
     }
   }

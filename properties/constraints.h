@@ -21,7 +21,8 @@ struct MissingSegment {
 // ctx.chains. Otherwise the segment is missing, and the edge crossing it is named.
 // A segment that meets no triangle's interior lies in a hole (or outside the covered region)
 // and is not required (DESIGN.md: hole triangles are removed, with whatever they contained).
-// Requires level manifold. Fills ctx.chains once; returns the missing segments.
+// Requires level manifold. Fills ctx.chains once (local numbers); returns the missing segments
+// (original numbers).
 std::vector<MissingSegment> trace_constraints(Context& ctx);
 
 // ctx.chains, tracing first if no one has yet.

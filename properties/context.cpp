@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "properties/violations.h"
+
 namespace circumspect::properties::detail {
 
 bool ConstraintChains::contains(uint32_t u, uint32_t v) const {
@@ -15,6 +17,21 @@ Context::Context(const Input& in, const Mesh& m, const Expect& e)
       pslg(e.kind != Expectation::dt),
       steiner_allowed(e.kind == Expectation::conforming || e.kind == Expectation::quality),
       points(analyze_points(in.points)) {}
+
+std::vector<uint32_t> Context::vids(std::vector<uint32_t> vs) const {
+  for (uint32_t& v : vs) v = vid(v);
+  return vs;
+}
+std::vector<uint32_t> Context::tids(std::vector<uint32_t> ts) const {
+  for (uint32_t& t : ts) t = tid(t);
+  return ts;
+}
+std::string Context::vname(uint32_t v) const { return std::to_string(vid(v)); }
+std::string Context::tname(uint32_t t) const { return tri_text(tid(t), mesh.triangles[tid(t)]); }
+std::string Context::ename(uint32_t u, uint32_t v) const { return edge_text(vid(u), vid(v)); }
+std::string Context::sorted_ename(uint32_t u, uint32_t v) const {
+  return edge_text(std::min(vid(u), vid(v)), std::max(vid(u), vid(v)));
+}
 
 const std::vector<uint32_t>& Context::hull() {
   if (!hull_) hull_ = convex_hull(input.points, points);

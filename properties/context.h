@@ -1,15 +1,22 @@
 #pragma once
 // Internal: what the checkers share about one (input, mesh, expectation), derived once.
-// The `valid` layers (valid.cpp) fill `level`, `topology` and `boundary`; every later checker
-// reads them and must look at `level` first.
+// The `valid` layers (valid.cpp) fill `level`, `local`, `topology` and `cycles`; every later
+// checker reads them and must look at `level` first.
+//
+// Numbering: from level indexed on, checkers work in the local numbering of local_mesh.h
+// (vertices and triangles renumbered for locality). Topology, cycles and constraint chains are
+// in local numbers; violations must name original ones: vids()/tids() map lists, vname(),
+// tname() and ename() format them for reasons. Original-numbered data: mesh, used, at().
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/types.h"
 #include "properties/check.h"
 #include "properties/input_points.h"
+#include "properties/local_mesh.h"
 #include "properties/topology.h"
 
 namespace circumspect::properties::detail {
@@ -50,12 +57,25 @@ struct Context {
   InputPoints points;
 
   Level level = Level::broken;
-  std::optional<Topology> topology;  // from level indexed on
   std::vector<uint8_t> used;         // per mesh vertex: used by an in-range triangle
+  std::optional<LocalMesh> local;    // from level indexed on
+  std::optional<Topology> topology;  // of local->triangles, from level indexed on
   std::vector<Cycle> cycles;         // boundary cycles, from level manifold on
   std::size_t outer = SIZE_MAX;      // the cycle through the least used vertex (lexicographic)
 
-  const Point& at(uint32_t v) const { return mesh.vertices[v]; }
+  const Point& at(uint32_t v) const { return mesh.vertices[v]; }  // original number
+  // Local numbering.
+  const FlatVector<Point>& lpoints() const { return local->points; }
+  const FlatVector<Triangle>& ltriangles() const { return local->triangles; }
+  const Point& lp(uint32_t v) const { return local->points[v]; }
+  uint32_t vid(uint32_t v) const { return local->vertex_id[v]; }
+  uint32_t tid(uint32_t t) const { return local->triangle_id[t]; }
+  std::vector<uint32_t> vids(std::vector<uint32_t> vs) const;
+  std::vector<uint32_t> tids(std::vector<uint32_t> ts) const;
+  std::string vname(uint32_t v) const;                     // "17"
+  std::string tname(uint32_t t) const;                     // "triangle 5 (17, 3, 8)", as given
+  std::string ename(uint32_t u, uint32_t v) const;         // "edge (17, 3)"
+  std::string sorted_ename(uint32_t u, uint32_t v) const;  // "edge (3, 17)"
   const std::vector<uint32_t>& hull();     // exact convex hull of the input (input_points.h)
   std::optional<ConstraintChains> chains;  // filled by constraint_chains() (constraints.h)
 

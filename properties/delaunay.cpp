@@ -18,25 +18,17 @@ void check_delaunay(Context& ctx, Violations& out, bool exempt_constraints) {
   const Topology& topo = *ctx.topology;
   const ConstraintChains* chains = exempt_constraints ? &chains_of(ctx) : nullptr;
   const bool any_exempt = chains && !chains->edges.empty();
-  const auto& tris = ctx.mesh.triangles;
-  const Point* pts = ctx.mesh.vertices.data();
   const uint32_t H = topo.halfedge_count();
   for (uint32_t h = 0; h < H; ++h) {
-    // Vertex numbers are often unrelated to the triangle order (CGAL keeps the input's):
-    // fetch the points a few triangles ahead so that their cache misses overlap.
-    if (h % 3 == 0 && h + 24 < H) {
-      const Triangle& ahead = tris[(h + 24) / 3];
-      for (uint32_t v : ahead) __builtin_prefetch(pts + v);
-    }
     uint32_t tw = topo.twin(h);
     if (tw == kNone || tw < h) continue;  // each interior edge once
     uint32_t a = topo.origin(h), b = topo.dest(h), c = topo.apex(h), d = topo.apex(tw);
-    if (oracle::incircle(ctx.at(a), ctx.at(b), ctx.at(c), ctx.at(d)) <= 0) continue;
+    if (oracle::incircle(ctx.lp(a), ctx.lp(b), ctx.lp(c), ctx.lp(d)) <= 0) continue;
     if (any_exempt && chains->contains(a, b)) continue;
-    out.add(property, {Topology::triangle_of(h), Topology::triangle_of(tw)}, {a, b, c, d},
-            edge_text(std::min(a, b), std::max(a, b)) + " is not locally Delaunay: vertex " +
-                std::to_string(d) + " is inside the circumcircle of " +
-                tri_text(Topology::triangle_of(h), ctx.mesh.triangles[Topology::triangle_of(h)]));
+    out.add(property, ctx.tids({Topology::triangle_of(h), Topology::triangle_of(tw)}),
+            ctx.vids({a, b, c, d}),
+            ctx.sorted_ename(a, b) + " is not locally Delaunay: vertex " + ctx.vname(d) +
+                " is inside the circumcircle of " + ctx.tname(Topology::triangle_of(h)));
   }
 }
 

@@ -1,16 +1,21 @@
-// domain: the triangles cover exactly the domain of the PSLG. Convention (Triangle's -c, CGAL's
-// constrained triangulation with marked domains): the domain is the convex hull of the input
-// points minus every hole — a region bounded by segments (and the hull) that holds a hole seed.
-// Triangle without -c also eats concavities inward from the hull; that is not modelled.
+// domain: the triangles cover exactly the domain of the PSLG: the convex hull of the input
+// points minus every hole — the region reachable from a hole seed without crossing a segment —
+// and, unless Expect::keep_convex_hull (Triangle's -c) or there are no segments, minus the
+// exterior — the region reachable from the outside without crossing a segment (Triangle's
+// default, and the CGAL peer's). "Carving" below means that exterior is removed.
 //
 // valid (step 4b) has shown the covered region is bounded by disjoint simple cycles. Checked:
-//  (1) every boundary edge lies on the hull boundary or on an input segment (so nothing sticks
-//      out of the hull and every cut follows segments),
+//  (1) every boundary edge lies on an input segment, or on the hull boundary when not carving
+//      (so nothing sticks out of the hull and every cut follows segments); when carving, the
+//      triangles behind a non-segment hull edge are reachable from the outside and reported,
+//      with all that is reachable from them without crossing a segment,
 //  (2) no hole seed lies in a covered triangle (if one does, every triangle reachable from it
 //      without crossing a segment is reported: Triangle's flood),
-//  (3) every uncovered region holds a seed: the region inside each clockwise cycle (innermost
-//      containing cycle of the seed), and each pocket between the hull and an outer cycle
-//      (the polygon of a maximal run of non-hull boundary edges closed along the hull).
+//  (3) every uncovered region holds a seed or is exterior: the region inside each clockwise
+//      cycle (innermost containing cycle of the seed) needs a seed; each pocket between the hull
+//      and an outer cycle (a maximal run of non-hull boundary edges, closed along the hull)
+//      needs one unless carving and part of its hull side is not on a segment (then the outside
+//      reaches it).
 // Together these make the covered region the domain, with one known gap: an uncovered region
 // that a segment missing from the mesh (exempt in constraints.h because it lies in a hole)
 // splits further is taken as one region, so a seed in one part vouches for all of it.
@@ -28,56 +33,44 @@
 namespace circumspect::properties::detail {
 namespace {
 
+// Cycles, chains and triangles are in local numbers (context.h); reports map them back.
 const std::string kDomain = "domain";
 
-bool edge_on_hull(Context& ctx, uint32_t u, uint32_t v) {
+bool carving(const Context& ctx) {
+  return !ctx.expect.keep_convex_hull && !ctx.input.segments.empty();
+}
+
+// Whether [p, q] lies within one input segment (exact).
+bool along_segments(const Context& ctx, const Point& p, const Point& q) {
+  const std::size_t n = ctx.input.points.size();
+  for (auto [i, j] : ctx.input.segments) {
+    if (i >= n || j >= n) continue;
+    const Point &a = ctx.at(ctx.points.rep[i]), &b = ctx.at(ctx.points.rep[j]);
+    if (on_segment(a, b, p) && on_segment(a, b, q)) return true;
+  }
+  return false;
+}
+
+// Whether the segment [p, q] lies on one hull edge (exact). The hull names mesh vertices.
+bool on_hull_edge(Context& ctx, const Point& p, const Point& q) {
   const auto& hull = ctx.hull();
   const auto& pts = ctx.mesh.vertices;
   const std::size_t h = hull.size();
-  auto e = hull_edge_of(pts, hull, pts[u]);
+  auto e = hull_edge_of(pts, hull, p);
   if (!e) return false;
-  if (on_segment(pts[hull[*e]], pts[hull[(*e + 1) % h]], pts[v])) return true;
-  uint32_t before = (*e + h - 1) % h;  // u may be hull[e], which also ends the previous edge
-  return pts[u] == pts[hull[*e]] && on_segment(pts[hull[before]], pts[hull[*e]], pts[v]);
+  if (on_segment(pts[hull[*e]], pts[hull[(*e + 1) % h]], q)) return true;
+  uint32_t before = (*e + h - 1) % h;  // p may be hull[e], which also ends the previous edge
+  return p == pts[hull[*e]] && on_segment(pts[hull[before]], pts[hull[*e]], q);
 }
 
-// (1). Also records, per cycle edge, whether it is on the hull (for the pockets of (3)).
-std::vector<std::vector<uint8_t>> check_boundary_edges(Context& ctx, Violations& out) {
-  const ConstraintChains& chains = chains_of(ctx);
-  std::vector<std::vector<uint8_t>> on_hull(ctx.cycles.size());
-  for (std::size_t c = 0; c < ctx.cycles.size(); ++c) {
-    const Cycle& cy = ctx.cycles[c];
-    const std::size_t k = cy.vertices.size();
-    on_hull[c].assign(k, 0);
-    for (std::size_t i = 0; i < k; ++i) {
-      uint32_t u = cy.vertices[i], v = cy.vertices[(i + 1) % k];
-      on_hull[c][i] = edge_on_hull(ctx, u, v);
-      if (!on_hull[c][i] && !chains.contains(u, v))
-        out.add(kDomain, {Topology::triangle_of(cy.halfedges[i])}, {u, v},
-                "boundary " + edge_text(u, v) +
-                    " is neither on the convex hull nor on an input segment");
-    }
-  }
-  return on_hull;
-}
-
-// (2): Triangle's flood from the seed's triangle across non-segment edges.
-void flood_from_seed(Context& ctx, std::size_t seed, Violations& out) {
-  const Point& s = ctx.input.holes[seed];
+// Every triangle reachable from `stack` without crossing a segment (Triangle's flood), as
+// original numbers, sorted.
+std::vector<uint32_t> flood(Context& ctx, std::vector<uint32_t> stack) {
   const Topology& topo = *ctx.topology;
   const ConstraintChains& chains = chains_of(ctx);
-  const auto& tris = ctx.mesh.triangles;
-  std::vector<uint8_t> in_hole(tris.size(), 0);
-  std::vector<uint32_t> stack, found;
-  for (uint32_t t = 0; t < tris.size(); ++t) {
-    const Point &a = ctx.at(tris[t][0]), &b = ctx.at(tris[t][1]), &c = ctx.at(tris[t][2]);
-    if (s.x < std::min({a.x, b.x, c.x}) || s.x > std::max({a.x, b.x, c.x}) ||
-        s.y < std::min({a.y, b.y, c.y}) || s.y > std::max({a.y, b.y, c.y}))
-      continue;
-    if (oracle::orient2d(a, b, s) >= 0 && oracle::orient2d(b, c, s) >= 0 &&
-        oracle::orient2d(c, a, s) >= 0)
-      stack.push_back(t), in_hole[t] = 1;
-  }
+  std::vector<uint8_t> reached(ctx.ltriangles().size(), 0);
+  for (uint32_t t : stack) reached[t] = 1;
+  std::vector<uint32_t> found;
   while (!stack.empty()) {
     uint32_t t = stack.back();
     stack.pop_back();
@@ -86,16 +79,73 @@ void flood_from_seed(Context& ctx, std::size_t seed, Violations& out) {
       uint32_t tw = topo.twin(h);
       if (tw == kNone || chains.contains(topo.origin(h), topo.dest(h))) continue;
       uint32_t u = Topology::triangle_of(tw);
-      if (!in_hole[u]) in_hole[u] = 1, stack.push_back(u);
+      if (!reached[u]) reached[u] = 1, stack.push_back(u);
     }
   }
-  if (found.empty()) return;
+  return found;
+}
+
+void report_flood(const Context& ctx, std::vector<uint32_t> found, std::string what,
+                  Violations& out) {
+  std::string reason = what + ": " + std::to_string(found.size()) +
+                       " triangles reachable from it without crossing a segment are not in the "
+                       "domain";
+  found = ctx.tids(std::move(found));
   std::sort(found.begin(), found.end());
-  std::string reason = "hole seed " + std::to_string(seed) + " lies in triangle " +
-                       std::to_string(found[0]) + ": " + std::to_string(found.size()) +
-                       " triangles reachable from it without crossing a segment are in a hole";
   if (found.size() > 10000) found.resize(10000);
   out.add(kDomain, std::move(found), {}, std::move(reason));
+}
+
+// (1). Also records, per cycle edge, whether it is on the hull (for the pockets of (3)).
+std::vector<std::vector<uint8_t>> check_boundary_edges(Context& ctx, Violations& out) {
+  const ConstraintChains& chains = chains_of(ctx);
+  const bool carve = carving(ctx);
+  std::vector<std::vector<uint8_t>> on_hull(ctx.cycles.size());
+  std::vector<uint8_t> exterior(ctx.ltriangles().size(), 0);
+  for (std::size_t c = 0; c < ctx.cycles.size(); ++c) {
+    const Cycle& cy = ctx.cycles[c];
+    const std::size_t k = cy.vertices.size();
+    on_hull[c].assign(k, 0);
+    for (std::size_t i = 0; i < k; ++i) {
+      uint32_t u = cy.vertices[i], v = cy.vertices[(i + 1) % k];
+      const uint32_t t = Topology::triangle_of(cy.halfedges[i]);
+      on_hull[c][i] = on_hull_edge(ctx, ctx.lp(u), ctx.lp(v));
+      if (chains.contains(u, v) || (on_hull[c][i] && !carve)) continue;
+      if (!on_hull[c][i]) {
+        out.add(kDomain, {ctx.tid(t)}, ctx.vids({u, v}),
+                "boundary " + ctx.ename(u, v) +
+                    " is neither on the convex hull nor on an input segment");
+      } else if (!exterior[t]) {  // carving: the outside comes in through this hull edge
+        auto found = flood(ctx, {t});
+        for (uint32_t f : found) exterior[f] = 1;
+        report_flood(ctx, std::move(found),
+                     "hull " + ctx.ename(u, v) + " is not on a segment, so triangle " +
+                         std::to_string(ctx.tid(t)) + " is outside",
+                     out);
+      }
+    }
+  }
+  return on_hull;
+}
+
+// (2): a hole seed inside covered triangles (closed containment) floods from them.
+void flood_from_seed(Context& ctx, std::size_t seed, Violations& out) {
+  const Point& s = ctx.input.holes[seed];
+  const auto& tris = ctx.ltriangles();
+  std::vector<uint32_t> start;
+  for (uint32_t t = 0; t < tris.size(); ++t) {
+    const Point &a = ctx.lp(tris[t][0]), &b = ctx.lp(tris[t][1]), &c = ctx.lp(tris[t][2]);
+    if (s.x < std::min({a.x, b.x, c.x}) || s.x > std::max({a.x, b.x, c.x}) ||
+        s.y < std::min({a.y, b.y, c.y}) || s.y > std::max({a.y, b.y, c.y}))
+      continue;
+    if (oracle::orient2d(a, b, s) >= 0 && oracle::orient2d(b, c, s) >= 0 &&
+        oracle::orient2d(c, a, s) >= 0)
+      start.push_back(t);
+  }
+  if (start.empty()) return;
+  std::string what = "hole seed " + std::to_string(seed) + " lies in triangle " +
+                     std::to_string(ctx.tid(start[0])) + " (a hole)";
+  report_flood(ctx, flood(ctx, std::move(start)), std::move(what), out);
 }
 
 // The pocket right of the boundary chain u_s → … → u_e along cycle edges first … last (both
@@ -103,11 +153,11 @@ void flood_from_seed(Context& ctx, std::size_t seed, Violations& out) {
 // chain reversed, then the hull vertices strictly between.
 std::vector<Point> pocket(Context& ctx, const Cycle& cy, std::size_t first, std::size_t last) {
   const auto& hull = ctx.hull();
-  const auto& pts = ctx.mesh.vertices;
+  const auto& pts = ctx.mesh.vertices;  // the hull's numbering
   const std::size_t k = cy.vertices.size(), h = hull.size();
   const std::size_t m = (last + k - first) % k + 1;  // chain edges
   std::vector<Point> poly;
-  for (std::size_t j = m + 1; j-- > 0;) poly.push_back(pts[cy.vertices[(first + j) % k]]);
+  for (std::size_t j = m + 1; j-- > 0;) poly.push_back(ctx.lp(cy.vertices[(first + j) % k]));
   const Point us = poly.back(), ue = poly.front();
   uint32_t es = *hull_edge_of(pts, hull, us), ee = *hull_edge_of(pts, hull, ue);
   std::size_t count = (ee + h - es) % h;
@@ -122,6 +172,14 @@ std::vector<Point> pocket(Context& ctx, const Cycle& cy, std::size_t first, std:
   return poly;
 }
 
+// Whether some edge of the closed polygon from index `from` on (its hull side) is not along an
+// input segment, so that the outside reaches the region through it.
+bool open_to_outside(const Context& ctx, const std::vector<Point>& poly, std::size_t from) {
+  for (std::size_t i = from; i < poly.size(); ++i)
+    if (!along_segments(ctx, poly[i], poly[(i + 1) % poly.size()])) return true;
+  return false;
+}
+
 bool seeded(const Context& ctx, const std::vector<Point>& region) {
   for (const Point& s : ctx.input.holes) {
     bool on = false;
@@ -130,11 +188,30 @@ bool seeded(const Context& ctx, const std::vector<Point>& region) {
   return false;
 }
 
-std::vector<uint32_t> run_triangles(const Cycle& cy, std::size_t first, std::size_t m) {
+// Original numbers of the triangles along m cycle edges from `first`.
+std::vector<uint32_t> run_triangles(const Context& ctx, const Cycle& cy, std::size_t first,
+                                    std::size_t m) {
   std::vector<uint32_t> t;
   for (std::size_t j = 0; j < m; ++j)
-    t.push_back(Topology::triangle_of(cy.halfedges[(first + j) % cy.vertices.size()]));
+    t.push_back(ctx.tid(Topology::triangle_of(cy.halfedges[(first + j) % cy.vertices.size()])));
   return t;
+}
+
+// A counter-clockwise cycle that touches the hull nowhere: the region between is exterior if
+// carving and some hull edge is not on a segment; otherwise it needs a seed outside the cycle.
+void check_floating(Context& ctx, const Cycle& cy, Violations& out) {
+  std::vector<Point> hull_poly;
+  for (uint32_t v : ctx.hull()) hull_poly.push_back(ctx.at(v));
+  if (carving(ctx) && open_to_outside(ctx, hull_poly, 0)) return;
+  for (const Point& s : ctx.input.holes) {
+    bool on_c = false, on_h = false;
+    int wc = winding(ctx.lpoints(), cy, s, on_c);
+    int wh = winding(hull_poly, s, on_h);
+    if (!on_c && wc == 0 && (wh != 0 || on_h)) return;
+  }
+  out.add(kDomain, run_triangles(ctx, cy, 0, cy.vertices.size()), ctx.vids(cy.vertices),
+          "gap: the region between the hull and the boundary cycle through vertex " +
+              ctx.vname(cy.vertices[0]) + " holds no hole seed");
 }
 
 // (3), pockets: each maximal run of non-hull edges of a counter-clockwise cycle.
@@ -145,20 +222,7 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
     const std::size_t k = cy.vertices.size();
     if (orientation[c] <= 0) continue;
     if (std::none_of(on_hull[c].begin(), on_hull[c].end(), [](uint8_t b) { return b; })) {
-      // Touches the hull nowhere: the region between needs a seed outside this cycle.
-      std::vector<Point> hull_poly;
-      for (uint32_t v : ctx.hull()) hull_poly.push_back(ctx.at(v));
-      bool found = false;
-      for (const Point& s : ctx.input.holes) {
-        bool on_c = false, on_h = false;
-        int wc = winding(ctx.mesh.vertices, cy, s, on_c);
-        int wh = winding(hull_poly, s, on_h);
-        found = found || (!on_c && wc == 0 && (wh != 0 || on_h));
-      }
-      if (!found)
-        out.add(kDomain, run_triangles(cy, 0, k), cy.vertices,
-                "gap: the region between the hull and the boundary cycle through vertex " +
-                    std::to_string(cy.vertices[0]) + " holds no hole seed");
+      check_floating(ctx, cy, out);
       continue;
     }
     for (std::size_t first = 0; first < k; ++first) {
@@ -166,10 +230,12 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
       std::size_t last = first;
       while (!on_hull[c][(last + 1) % k]) last = (last + 1) % k;
       std::size_t m = (last + k - first) % k + 1;
-      if (seeded(ctx, pocket(ctx, cy, first, last))) continue;
+      std::vector<Point> poly = pocket(ctx, cy, first, last);
+      if (carving(ctx) && open_to_outside(ctx, poly, m)) continue;
+      if (seeded(ctx, poly)) continue;
       std::vector<uint32_t> verts;
-      for (std::size_t j = 0; j <= m; ++j) verts.push_back(cy.vertices[(first + j) % k]);
-      out.add(kDomain, run_triangles(cy, first, m), verts,
+      for (std::size_t j = 0; j <= m; ++j) verts.push_back(ctx.vid(cy.vertices[(first + j) % k]));
+      out.add(kDomain, run_triangles(ctx, cy, first, m), verts,
               "gap: the pocket between the hull and the boundary from vertex " +
                   std::to_string(verts.front()) + " to " + std::to_string(verts.back()) +
                   " holds no hole seed");
@@ -179,7 +245,7 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
 
 // (3), holes: the region inside each clockwise cycle must be the innermost cycle around a seed.
 void check_holes(Context& ctx, const std::vector<int>& orientation, Violations& out) {
-  const auto& pts = ctx.mesh.vertices;
+  const auto& pts = ctx.lpoints();
   const std::size_t m = ctx.cycles.size();
   std::vector<int> depth(m, 0);
   for (std::size_t j = 0; j < m; ++j)
@@ -204,16 +270,16 @@ void check_holes(Context& ctx, const std::vector<int>& orientation, Violations& 
   for (std::size_t j = 0; j < m; ++j)
     if (orientation[j] < 0 && !has_seed[j]) {
       const Cycle& cy = ctx.cycles[j];
-      out.add(kDomain, run_triangles(cy, 0, cy.vertices.size()), cy.vertices,
-              "gap: the hole bounded by the cycle through vertex " +
-                  std::to_string(cy.vertices[0]) + " holds no hole seed");
+      out.add(kDomain, run_triangles(ctx, cy, 0, cy.vertices.size()), ctx.vids(cy.vertices),
+              "gap: the hole bounded by the cycle through vertex " + ctx.vname(cy.vertices[0]) +
+                  " holds no hole seed");
     }
 }
 
 bool on_any_cycle(const Context& ctx, const Point& s) {
   for (const Cycle& cy : ctx.cycles) {
     bool on = false;
-    winding(ctx.mesh.vertices, cy, s, on);
+    winding(ctx.lpoints(), cy, s, on);
     if (on) return true;
   }
   return false;
@@ -222,7 +288,7 @@ bool on_any_cycle(const Context& ctx, const Point& s) {
 }  // namespace
 
 void check_domain(Context& ctx, Violations& out) {
-  if (ctx.mesh.triangles.empty() || ctx.mesh.vertices.size() < ctx.input.points.size()) return;
+  if (ctx.ltriangles().empty() || ctx.mesh.vertices.size() < ctx.input.points.size()) return;
   auto on_hull = check_boundary_edges(ctx, out);
   for (std::size_t s = 0; s < ctx.input.holes.size(); ++s) {
     const Point& seed = ctx.input.holes[s];
@@ -230,8 +296,7 @@ void check_domain(Context& ctx, Violations& out) {
     flood_from_seed(ctx, s, out);
   }
   std::vector<int> orientation;
-  for (const Cycle& cy : ctx.cycles)
-    orientation.push_back(simple_orientation(ctx.mesh.vertices, cy));
+  for (const Cycle& cy : ctx.cycles) orientation.push_back(simple_orientation(ctx.lpoints(), cy));
   check_holes(ctx, orientation, out);
   check_pockets(ctx, on_hull, orientation, out);
 }

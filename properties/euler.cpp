@@ -4,6 +4,8 @@
 // points count). valid.cpp's covering argument implies these for a valid mesh; this is an
 // independent count over the same derived adjacency.
 
+#include <algorithm>
+
 #include "properties/checkers.h"
 
 namespace circumspect::properties::detail {
@@ -13,43 +15,49 @@ const std::string kEuler = "euler";
 
 struct Component {
   int64_t vertices = 0, faces = 0, boundary_edges = 0, cycles = 0;
-  uint32_t triangle = kNone;  // a representative, for the report
+  uint32_t triangle = kNone;  // a representative (local number), for the report
 };
 
-// Labels triangles by component (flood across twins) and counts each component's parts.
+uint32_t find_root(FlatVector<uint32_t>& parent, uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];  // path halving
+  return x;
+}
+
+// Labels triangles by component (union-find across twins, one sequential pass) and counts each
+// component's parts. On return comp[t] is t's component number.
 std::vector<Component> components(const Context& ctx, FlatVector<uint32_t>& comp) {
   const Topology& topo = *ctx.topology;
-  const uint32_t T = ctx.mesh.triangles.size();
-  comp.assign(T, kNone);
-  std::vector<Component> comps;
-  std::vector<uint32_t> stack;
-  for (uint32_t seed = 0; seed < T; ++seed) {
-    if (comp[seed] != kNone) continue;
-    const uint32_t c = comps.size();
-    comps.push_back({});
-    comps.back().triangle = seed;
-    comp[seed] = c;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      uint32_t t = stack.back();
-      stack.pop_back();
-      comps[c].faces++;
-      for (uint32_t h = 3 * t; h < 3 * t + 3; ++h) {
-        uint32_t tw = topo.twin(h);
-        if (tw == kNone) {
-          comps[c].boundary_edges++;
-        } else if (comp[Topology::triangle_of(tw)] == kNone) {
-          comp[Topology::triangle_of(tw)] = c;
-          stack.push_back(Topology::triangle_of(tw));
-        }
-      }
-    }
+  const uint32_t T = ctx.ltriangles().size();
+  comp.resize(T);
+  for (uint32_t t = 0; t < T; ++t) comp[t] = t;
+  for (uint32_t h = 0; h < topo.halfedge_count(); ++h) {
+    uint32_t tw = topo.twin(h);
+    if (tw == kNone || tw < h) continue;
+    uint32_t a = find_root(comp, Topology::triangle_of(h));
+    uint32_t b = find_root(comp, Topology::triangle_of(tw));
+    if (a != b) comp[std::max(a, b)] = std::min(a, b);
   }
+  // Linking under the smaller root and path halving keep every parent <= its child, so a
+  // forward pass turns parent links into component numbers: a parent is numbered before its
+  // children are reached, and each root (parent == itself) opens a component.
+  std::vector<Component> comps;
+  for (uint32_t t = 0; t < T; ++t) {
+    if (comp[t] == t) {
+      comp[t] = comps.size();
+      comps.push_back({});
+      comps.back().triangle = t;
+    } else {
+      comp[t] = comp[comp[t]];
+    }
+    comps[comp[t]].faces++;
+  }
+  for (uint32_t h = 0; h < topo.halfedge_count(); ++h)
+    if (topo.is_boundary(h)) comps[comp[Topology::triangle_of(h)]].boundary_edges++;
   // Single fans: all of a vertex's triangles are in one component. Counted in triangle order
   // (memory locality), each vertex at its first triangle.
   std::vector<uint8_t> counted(topo.vertex_count(), 0);
   for (uint32_t t = 0; t < T; ++t)
-    for (uint32_t v : ctx.mesh.triangles[t])
+    for (uint32_t v : ctx.ltriangles()[t])
       if (!counted[v]) counted[v] = 1, comps[comp[t]].vertices++;
   for (const Cycle& c : ctx.cycles) comps[comp[Topology::triangle_of(c.halfedges[0])]].cycles++;
   return comps;
@@ -66,14 +74,14 @@ void check_euler(Context& ctx, Violations& out) {
     int64_t edges = (3 * c.faces + c.boundary_edges) / 2;
     int64_t chi = c.vertices - edges + c.faces;
     if (chi != 2 - c.cycles)
-      out.add(kEuler, {c.triangle}, {},
+      out.add(kEuler, {ctx.tid(c.triangle)}, {},
               "component of " + std::to_string(c.faces) + " triangles: V - E + F = " +
                   std::to_string(chi) + ", but its " + std::to_string(c.cycles) +
                   " boundary cycles require " + std::to_string(2 - c.cycles));
   }
   if (ctx.pslg) return;
   if (comps.size() > 1)
-    out.add(kEuler, {comps[1].triangle}, {},
+    out.add(kEuler, {ctx.tid(comps[1].triangle)}, {},
             "the mesh has " + std::to_string(comps.size()) +
                 " components; a point set's triangulation has one");
   int64_t n = 0, b = 0, T = ctx.mesh.triangles.size(), E = 0;

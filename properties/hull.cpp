@@ -33,9 +33,14 @@ namespace {
 
 const std::string kHull = "hull";
 
+// The outer boundary cycle in original numbers: vertex i and the triangle on edge i.
+struct Boundary {
+  std::vector<uint32_t> vertices, triangles;
+};
+
 // Walks the boundary from hull[0]: every boundary vertex is the next hull vertex or, where
 // allowed, a Steiner point inside the current hull edge; the walk must end where it began.
-void check_order(Context& ctx, const Cycle& cycle, std::size_t start, Violations& out) {
+void check_order(Context& ctx, const Boundary& cycle, std::size_t start, Violations& out) {
   const auto& hull = ctx.hull();
   const std::size_t k = cycle.vertices.size(), h = hull.size(), n = ctx.input.points.size();
   std::size_t next = 1;  // index into hull of the vertex expected next
@@ -50,7 +55,7 @@ void check_order(Context& ctx, const Cycle& cycle, std::size_t start, Violations
     bool steiner_on_edge = ctx.steiner_allowed && b >= n && on_segment(a, c, ctx.at(b)) &&
                            !(ctx.at(b) == a) && !(ctx.at(b) == c);
     if (!steiner_on_edge) {
-      out.add(kHull, {Topology::triangle_of(cycle.halfedges[(start + s) % k])}, {b, hull[next % h]},
+      out.add(kHull, {cycle.triangles[(start + s) % k]}, {b, hull[next % h]},
               "boundary vertex " + std::to_string(b) + " comes where hull vertex " +
                   std::to_string(hull[next % h]) + " should");
       return;
@@ -72,7 +77,9 @@ void check_hull(Context& ctx, Violations& out) {
             "the mesh has no boundary; the hull has " + std::to_string(hull.size()) + " vertices");
     return;
   }
-  const Cycle& cycle = ctx.cycles[ctx.outer];
+  Boundary cycle{ctx.vids(ctx.cycles[ctx.outer].vertices), {}};
+  for (uint32_t e : ctx.cycles[ctx.outer].halfedges)
+    cycle.triangles.push_back(ctx.tid(Topology::triangle_of(e)));
   std::vector<uint8_t> on_boundary(V, 0), on_hull(V, 0);
   for (uint32_t v : cycle.vertices) on_boundary[v] = 1;
   bool missing = false;
@@ -86,7 +93,7 @@ void check_hull(Context& ctx, Violations& out) {
   for (std::size_t s = 0; s < cycle.vertices.size(); ++s) {
     uint32_t v = cycle.vertices[s];
     if (!on_hull[v] && !(ctx.steiner_allowed && v >= n)) {
-      out.add(kHull, {Topology::triangle_of(cycle.halfedges[s])}, {v},
+      out.add(kHull, {cycle.triangles[s]}, {v},
               "boundary vertex " + std::to_string(v) + " is not on the convex hull");
       missing = true;
     }

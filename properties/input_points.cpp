@@ -41,6 +41,8 @@ InputPoints analyze_points(const std::vector<Point>& points) {
     return a.index < b.index;
   });
   info.rep.resize(points.size());
+  info.distinct.reserve(points.size());
+  info.distinct_at.reserve(points.size());
   for (std::size_t k = 0; k < keyed.size(); ++k) {
     bool same = k > 0 && keyed[k].x == keyed[k - 1].x && keyed[k].y == keyed[k - 1].y;
     if (same) {

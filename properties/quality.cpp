@@ -51,12 +51,12 @@ void check_min_angle(Context& ctx, Violations& out) {
   const double bound = ctx.expect.min_angle_deg;
   const oracle::AngleBound exact(bound);
   const double bound_rad = bound * std::numbers::pi / 180;
-  const auto& tris = ctx.mesh.triangles;
+  const auto& tris = ctx.ltriangles();
   for (uint32_t t = 0; t < tris.size(); ++t) {
     for (int k = 0; k < 3; ++k) {
       uint32_t apex = tris[t][k];
-      const Point &a = ctx.at(apex), &b = ctx.at(tris[t][(k + 1) % 3]),
-                  &c = ctx.at(tris[t][(k + 2) % 3]);
+      const Point &a = ctx.lp(apex), &b = ctx.lp(tris[t][(k + 1) % 3]),
+                  &c = ctx.lp(tris[t][(k + 2) % 3]);
       Filter f = angle_filter(a, b, c, bound_rad);
       if (f == Filter::above) continue;
       auto order = f == Filter::below ? oracle::AngleBound::Order::below : exact.compare(a, b, c);
@@ -68,9 +68,9 @@ void check_min_angle(Context& ctx, Violations& out) {
       std::string what = order == oracle::AngleBound::Order::undecided
                              ? " is within 2^-300 (in tangent) of the bound, undecided: "
                              : " is below the bound: ";
-      out.add("min-angle", {t}, {apex},
-              "the angle of " + tri_text(t, tris[t]) + " at vertex " + std::to_string(apex) + what +
-                  "about " + degrees_text(approx) + " < " + degrees_text(bound) + " degrees");
+      out.add("min-angle", {ctx.tid(t)}, {ctx.vid(apex)},
+              "the angle of " + ctx.tname(t) + " at vertex " + ctx.vname(apex) + what + "about " +
+                  degrees_text(approx) + " < " + degrees_text(bound) + " degrees");
       break;  // one violation per triangle
     }
   }
@@ -79,9 +79,9 @@ void check_min_angle(Context& ctx, Violations& out) {
 void check_max_area(Context& ctx, Violations& out) {
   const double A = ctx.expect.max_area, twice = 2 * A;
   const double err_coeff = (3 + 16 * kEps) * kEps;  // Shewchuk's ccwerrboundA
-  const auto& tris = ctx.mesh.triangles;
+  const auto& tris = ctx.ltriangles();
   for (uint32_t t = 0; t < tris.size(); ++t) {
-    const Point &a = ctx.at(tris[t][0]), &b = ctx.at(tris[t][1]), &c = ctx.at(tris[t][2]);
+    const Point &a = ctx.lp(tris[t][0]), &b = ctx.lp(tris[t][1]), &c = ctx.lp(tris[t][2]);
     double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
     double det = left - right, err = err_coeff * (std::abs(left) + std::abs(right));
     double mag = std::abs(left) + std::abs(right);
@@ -94,9 +94,9 @@ void check_max_area(Context& ctx, Violations& out) {
     else
       cmp = oracle::compare_twice_area(a, b, c, A);
     if (cmp <= 0) continue;
-    out.add("max-area", {t}, {tris[t][0], tris[t][1], tris[t][2]},
-            tri_text(t, tris[t]) + " has area about " + degrees_text(det / 2) +
-                ", above the bound " + degrees_text(A));
+    out.add("max-area", {ctx.tid(t)}, ctx.vids({tris[t][0], tris[t][1], tris[t][2]}),
+            ctx.tname(t) + " has area about " + degrees_text(det / 2) + ", above the bound " +
+                degrees_text(A));
   }
 }
 

@@ -5,40 +5,31 @@
 
 namespace circumspect::properties::detail {
 
-Topology::Topology(const std::vector<Triangle>& triangles, std::size_t vertex_count)
-    : triangles_(&triangles),
+Topology::Topology(std::span<const Triangle> triangles, std::size_t vertex_count)
+    : triangles_(triangles),
       halfedges_(3 * triangles.size()),
       twin_(3 * triangles.size()),
       degree_(vertex_count, 0),
       first_out_(vertex_count, kNone) {
   if (triangles.size() >= (uint32_t(1) << 29)) throw std::length_error("too many triangles");
   const uint32_t T = triangles.size();
-  // Vertices renumbered by first appearance in the triangle list, so that the buckets below
-  // follow the triangle order: meshes list neighbouring triangles near each other far more
-  // often than they number neighbouring vertices alike (CGAL's output keeps the input's
-  // vertex order), and memory locality is most of the cost at 10^6 points.
-  FlatVector<uint32_t> local(vertex_count, kNone);
-  uint32_t next = 0;
+  // Counting sort of the half-edges by the smaller endpoint of their edge. Each entry packs the
+  // larger endpoint, the half-edge and whether it runs from the smaller endpoint.
+  FlatVector<uint32_t> begin(vertex_count + 1, 0);
   for (const Triangle& t : triangles)
-    for (uint32_t v : t)
-      if (local[v] == kNone) local[v] = next++;
-  // Counting sort of the half-edges by the smaller (local) endpoint of their edge. Each entry
-  // packs the larger endpoint, the half-edge and whether it runs from the smaller endpoint.
-  FlatVector<uint32_t> begin(next + 1, 0);
-  for (const Triangle& t : triangles)
-    for (uint32_t k = 0; k < 3; ++k) ++begin[std::min(local[t[k]], local[t[(k + 1) % 3]]) + 1];
-  for (uint32_t v = 0; v < next; ++v) begin[v + 1] += begin[v];
+    for (uint32_t k = 0; k < 3; ++k) ++begin[std::min(t[k], t[(k + 1) % 3]) + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) begin[v + 1] += begin[v];
   FlatVector<uint64_t> bucket(halfedges_);
   {
     FlatVector<uint32_t> cursor(begin.begin(), begin.end() - 1);
     for (uint32_t t = 0; t < T; ++t)
       for (uint32_t k = 0; k < 3; ++k) {
-        uint32_t a = local[triangles[t][k]], b = local[triangles[t][(k + 1) % 3]];
+        uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
         uint64_t entry = (uint64_t(std::max(a, b)) << 32) | (uint64_t(3 * t + k) << 1) | (a < b);
         bucket[cursor[std::min(a, b)]++] = entry;
       }
   }
-  for (uint32_t v = 0; v < next; ++v)
+  for (std::size_t v = 0; v < vertex_count; ++v)
     match_bucket(bucket.data() + begin[v], bucket.data() + begin[v + 1]);
   for (uint32_t h = 0; h < halfedges_; ++h) {
     uint32_t v = origin(h);

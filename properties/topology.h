@@ -5,7 +5,8 @@
 // counter-clockwise triangle its triangle lies on its left. Twins are matched by bucketing every
 // half-edge under the smaller endpoint of its edge (a counting sort) and sorting each bucket by
 // the other endpoint: equal neighbours are the half-edges of one edge. Flat arrays only, no
-// per-edge allocation, O(H) plus the small per-vertex sorts.
+// per-edge allocation, O(H) plus the small per-vertex sorts. The buckets follow vertex numbers,
+// so locality is the caller's (check() passes the renumbered mesh of local_mesh.h).
 //
 // An edge whose half-edges are not a single boundary half-edge or one opposite pair (a directed
 // edge used twice, or three or more triangles on it) is "irregular": listed in irregular(), with
@@ -17,7 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
+#include <span>
 #include <vector>
 
 #include "core/types.h"
@@ -29,14 +30,14 @@ inline constexpr uint32_t kNone = UINT32_MAX;
 
 class Topology {
  public:
-  Topology(const std::vector<Triangle>& triangles, std::size_t vertex_count);
+  Topology(std::span<const Triangle> triangles, std::size_t vertex_count);
 
   static uint32_t triangle_of(uint32_t h) { return h / 3; }
   static uint32_t next(uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
   static uint32_t prev(uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
-  uint32_t origin(uint32_t h) const { return (*triangles_)[h / 3][h % 3]; }
-  uint32_t dest(uint32_t h) const { return (*triangles_)[h / 3][(h % 3 + 1) % 3]; }
-  uint32_t apex(uint32_t h) const { return (*triangles_)[h / 3][(h % 3 + 2) % 3]; }  // opposite h
+  uint32_t origin(uint32_t h) const { return triangles_[h / 3][h % 3]; }
+  uint32_t dest(uint32_t h) const { return triangles_[h / 3][(h % 3 + 1) % 3]; }
+  uint32_t apex(uint32_t h) const { return triangles_[h / 3][(h % 3 + 2) % 3]; }  // opposite h
 
   uint32_t twin(uint32_t h) const { return twin_[h]; }  // kNone on the boundary
   bool is_boundary(uint32_t h) const { return twin_[h] == kNone; }
@@ -64,7 +65,7 @@ class Topology {
  private:
   void match_bucket(uint64_t* first, uint64_t* last);
 
-  const std::vector<Triangle>* triangles_;
+  std::span<const Triangle> triangles_;  // not owned
   std::size_t halfedges_;
   FlatVector<uint32_t> twin_, degree_, first_out_;
   std::vector<std::vector<uint32_t>> irregular_;

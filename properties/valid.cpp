@@ -76,20 +76,22 @@ bool check_indices(Context& ctx, Violations& out) {
 }
 
 // The cycle through the lexicographically least used vertex: in any embedding it is extreme,
-// so on the boundary of the unbounded face.
+// so on the boundary of the unbounded face. (Every local vertex is used.)
 std::size_t outer_cycle(const Context& ctx) {
-  uint32_t least = kNone;
-  for (uint32_t v = 0; v < ctx.used.size(); ++v)
-    if (ctx.used[v] && (least == kNone || lex_less(ctx.at(v), ctx.at(least)))) least = v;
+  const auto& pts = ctx.lpoints();
+  uint32_t least = 0;
+  for (uint32_t v = 1; v < pts.size(); ++v)
+    if (lex_less(pts[v], pts[least])) least = v;
   for (std::size_t c = 0; c < ctx.cycles.size(); ++c)
     for (uint32_t v : ctx.cycles[c].vertices)
       if (v == least) return c;
   return SIZE_MAX;
 }
 
-std::vector<uint32_t> cycle_triangles(const Cycle& c) {
+// The (original) triangles along a cycle.
+std::vector<uint32_t> cycle_triangles(const Context& ctx, const Cycle& c) {
   std::vector<uint32_t> t;
-  for (uint32_t h : c.halfedges) t.push_back(Topology::triangle_of(h));
+  for (uint32_t h : c.halfedges) t.push_back(ctx.tid(Topology::triangle_of(h)));
   return t;
 }
 
@@ -98,31 +100,32 @@ void check_point_set_boundary(const Context& ctx, Violations& out) {
   for (std::size_t c = 0; c < ctx.cycles.size(); ++c) {
     if (c == ctx.outer) continue;
     const Cycle& cy = ctx.cycles[c];
-    out.add(kValid, cycle_triangles(cy), cy.vertices,
+    out.add(kValid, cycle_triangles(ctx, cy), ctx.vids(cy.vertices),
             "gap: a second boundary cycle of " + std::to_string(cy.vertices.size()) +
-                " edges through vertex " + std::to_string(cy.vertices[0]) + " (" +
+                " edges through vertex " + ctx.vname(cy.vertices[0]) + " (" +
                 std::to_string(ctx.cycles.size()) + " boundary cycles)");
   }
   if (ctx.outer == SIZE_MAX) return;
   const Cycle& outer = ctx.cycles[ctx.outer];
-  if (auto defect = convex_once(ctx.mesh.vertices, outer))
-    out.add(kValid, cycle_triangles(outer), {defect->vertex},
-            defect->reason + " (the triangles overlap or leave a gap)");
+  if (auto defect = convex_once(ctx.lpoints(), outer))
+    out.add(kValid, cycle_triangles(ctx, outer), {ctx.vid(defect->vertex)},
+            defect->reason + " " + ctx.vname(defect->vertex) +
+                " (the triangles overlap or leave a gap)");
 }
 
 // (4b): simple, pairwise disjoint cycles with L_i = 1.
 void check_region_boundary(const Context& ctx, Violations& out) {
-  const auto& pts = ctx.mesh.vertices;
+  const auto& pts = ctx.lpoints();
   if (auto contact = first_contact(pts, ctx.cycles)) {
     const auto& [e, f] = *contact;
     const Cycle &ce = ctx.cycles[e.cycle], &cf = ctx.cycles[f.cycle];
     uint32_t a = ce.vertices[e.index], b = cf.vertices[f.index];
     out.add(kValid,
-            {Topology::triangle_of(ce.halfedges[e.index]),
-             Topology::triangle_of(cf.halfedges[f.index])},
-            {a, ce.vertices[(e.index + 1) % ce.vertices.size()], b,
-             cf.vertices[(f.index + 1) % cf.vertices.size()]},
-            "boundary edges from vertices " + std::to_string(a) + " and " + std::to_string(b) +
+            ctx.tids({Topology::triangle_of(ce.halfedges[e.index]),
+                      Topology::triangle_of(cf.halfedges[f.index])}),
+            ctx.vids({a, ce.vertices[(e.index + 1) % ce.vertices.size()], b,
+                      cf.vertices[(f.index + 1) % cf.vertices.size()]}),
+            "boundary edges from vertices " + ctx.vname(a) + " and " + ctx.vname(b) +
                 " meet (the boundary is not simple: overlap)");
     return;  // L_i is only meaningful for disjoint simple cycles
   }
@@ -134,10 +137,9 @@ void check_region_boundary(const Context& ctx, Violations& out) {
       if (j != i) left += winding(pts, ctx.cycles[j], pts[ci.vertices[0]], on);
     }
     if (left != 1)
-      out.add(kValid, cycle_triangles(ci), ci.vertices,
-              "triangles along the boundary cycle through vertex " +
-                  std::to_string(ci.vertices[0]) + " are covered " + std::to_string(left) +
-                  " times (overlap)");
+      out.add(kValid, cycle_triangles(ctx, ci), ctx.vids(ci.vertices),
+              "triangles along the boundary cycle through vertex " + ctx.vname(ci.vertices[0]) +
+                  " are covered " + std::to_string(left) + " times (overlap)");
   }
 }
 
@@ -146,7 +148,8 @@ void check_region_boundary(const Context& ctx, Violations& out) {
 void check_valid(Context& ctx, Violations& out) {
   ctx.level = Level::broken;
   if (!check_indices(ctx, out)) return;
-  ctx.topology.emplace(ctx.mesh.triangles, ctx.mesh.vertices.size());
+  ctx.local.emplace(make_local(ctx.mesh, ctx.used));
+  ctx.topology.emplace(ctx.ltriangles(), ctx.lpoints().size());
   ctx.level = Level::indexed;
   if (!check_structure(ctx, out)) return;
   ctx.level = Level::manifold;

@@ -15,17 +15,14 @@ const std::string kValid = "valid";
 
 bool check_orientation(const Context& ctx, Violations& out) {
   bool ok = true;
-  const auto& tris = ctx.mesh.triangles;
-  const Point* pts = ctx.mesh.vertices.data();
+  const auto& tris = ctx.ltriangles();
   for (uint32_t t = 0; t < tris.size(); ++t) {
     const Triangle& tri = tris[t];
-    if (t + 8 < tris.size())  // overlap the cache misses of unrelated vertex numbers
-      for (uint32_t v : tris[t + 8]) __builtin_prefetch(pts + v);
-    int o = oracle::orient2d(ctx.at(tri[0]), ctx.at(tri[1]), ctx.at(tri[2]));
+    int o = oracle::orient2d(ctx.lp(tri[0]), ctx.lp(tri[1]), ctx.lp(tri[2]));
     if (o > 0) continue;
     ok = false;
-    out.add(kValid, {t}, {tri[0], tri[1], tri[2]},
-            tri_text(t, tri) + (o < 0 ? " is clockwise" : " has zero area (collinear vertices)"));
+    out.add(kValid, {ctx.tid(t)}, ctx.vids({tri[0], tri[1], tri[2]}),
+            ctx.tname(t) + (o < 0 ? " is clockwise" : " has zero area (collinear vertices)"));
   }
   return ok;
 }
@@ -36,34 +33,48 @@ std::array<uint32_t, 3> sorted_vertices(const Triangle& t) {
   return s;
 }
 
+// Repeated triangles among the half-edges of one edge: same direction and the same third
+// vertex. Sorting by (direction, apex) makes copies adjacent, so a "book" of many triangles on
+// one edge costs O(g log g), not O(g²). Each pair is reported at the edge leaving the copies'
+// least vertex only, not once per shared edge.
+void report_repeats(const Context& ctx, std::vector<uint32_t> group, Violations& out) {
+  const Topology& topo = *ctx.topology;
+  auto key = [&](uint32_t h) { return std::pair{topo.origin(h), topo.apex(h)}; };
+  std::sort(group.begin(), group.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
+  for (std::size_t i = 0; i + 1 < group.size(); ++i) {
+    if (key(group[i]) != key(group[i + 1])) continue;
+    auto s = sorted_vertices(ctx.ltriangles()[Topology::triangle_of(group[i])]);
+    if (topo.origin(group[i]) != s[0]) continue;
+    uint32_t t1 = ctx.tid(Topology::triangle_of(group[i]));
+    uint32_t t2 = ctx.tid(Topology::triangle_of(group[i + 1]));
+    if (t1 > t2) std::swap(t1, t2);
+    out.add(kValid, {t1, t2}, ctx.vids({s[0], s[1], s[2]}),
+            "repeated triangle: " + tri_text(t1, ctx.mesh.triangles[t1]) + " and " +
+                tri_text(t2, ctx.mesh.triangles[t2]));
+  }
+}
+
 // One irregular edge (topology.h): a directed edge used twice, or three or more triangles.
 void report_irregular(const Context& ctx, const std::vector<uint32_t>& group, Violations& out) {
   const Topology& topo = *ctx.topology;
-  const auto& tris = ctx.mesh.triangles;
-  uint32_t u = std::min(topo.origin(group[0]), topo.dest(group[0]));
-  uint32_t x = std::max(topo.origin(group[0]), topo.dest(group[0]));
-  std::vector<uint32_t> ts;
-  for (uint32_t h : group) ts.push_back(Topology::triangle_of(h));
-  if (group.size() > 2)
-    out.add(kValid, ts, {u, x},
-            edge_text(u, x) + " is in " + std::to_string(group.size()) + " triangles");
-  for (std::size_t i = 0; i < group.size(); ++i)
-    for (std::size_t j = i + 1; j < group.size(); ++j) {
-      if (topo.origin(group[i]) != topo.origin(group[j])) continue;  // opposite: a legal pair
-      uint32_t t1 = ts[i], t2 = ts[j];
-      auto s1 = sorted_vertices(tris[t1]);
-      if (s1 == sorted_vertices(tris[t2])) {
-        if (topo.origin(group[i]) == s1[0])  // once per pair, not once per shared edge
-          out.add(
-              kValid, {t1, t2}, {s1[0], s1[1], s1[2]},
-              "repeated triangle: " + tri_text(t1, tris[t1]) + " and " + tri_text(t2, tris[t2]));
-      } else if (group.size() == 2) {
-        uint32_t a = topo.origin(group[i]), b = topo.dest(group[i]);
-        out.add(kValid, {t1, t2}, {a, b},
-                "directed " + edge_text(a, b) + " is used by triangles " + std::to_string(t1) +
-                    " and " + std::to_string(t2) + " (they overlap)");
-      }
-    }
+  uint32_t u = topo.origin(group[0]), x = topo.dest(group[0]);
+  if (group.size() > 2) {
+    std::vector<uint32_t> ts;
+    for (std::size_t i = 0; i < group.size() && i < 1000; ++i)  // the first 1000 are plenty
+      ts.push_back(ctx.tid(Topology::triangle_of(group[i])));
+    std::sort(ts.begin(), ts.end());
+    out.add(kValid, ts, ctx.vids({u, x}),
+            ctx.sorted_ename(u, x) + " is in " + std::to_string(group.size()) + " triangles");
+  } else if (topo.origin(group[0]) == topo.origin(group[1]) &&
+             topo.apex(group[0]) != topo.apex(group[1])) {
+    uint32_t t1 = ctx.tid(Topology::triangle_of(group[0]));
+    uint32_t t2 = ctx.tid(Topology::triangle_of(group[1]));
+    if (t1 > t2) std::swap(t1, t2);
+    out.add(kValid, {t1, t2}, ctx.vids({u, x}),
+            "directed " + ctx.ename(u, x) + " is used by triangles " + std::to_string(t1) +
+                " and " + std::to_string(t2) + " (they overlap)");
+  }
+  report_repeats(ctx, group, out);
 }
 
 bool check_edge_use(const Context& ctx, Violations& out) {
@@ -72,7 +83,7 @@ bool check_edge_use(const Context& ctx, Violations& out) {
   bool ok = topo.irregular().empty();
   // A triangle repeated with the opposite orientation matches its copy on all three edges; one
   // of the two is clockwise (reported above), but name the pair too.
-  const auto& tris = ctx.mesh.triangles;
+  const auto& tris = ctx.ltriangles();
   for (uint32_t h = 0; h < topo.halfedge_count(); ++h) {
     uint32_t tw = topo.twin(h);
     uint32_t t1 = Topology::triangle_of(h);
@@ -80,9 +91,10 @@ bool check_edge_use(const Context& ctx, Violations& out) {
     uint32_t t2 = Topology::triangle_of(tw);
     auto s = sorted_vertices(tris[t1]);
     if (t1 < t2 && topo.origin(h) == s[0]) {
-      out.add(kValid, {t1, t2}, {s[0], s[1], s[2]},
-              "repeated triangle (reversed): " + tri_text(t1, tris[t1]) + " and " +
-                  tri_text(t2, tris[t2]));
+      uint32_t a = std::min(ctx.tid(t1), ctx.tid(t2)), b = std::max(ctx.tid(t1), ctx.tid(t2));
+      out.add(kValid, {a, b}, ctx.vids({s[0], s[1], s[2]}),
+              "repeated triangle (reversed): " + tri_text(a, ctx.mesh.triangles[a]) + " and " +
+                  tri_text(b, ctx.mesh.triangles[b]));
       ok = false;
     }
   }
@@ -104,7 +116,7 @@ bool single_fan(const Topology& topo, uint32_t v) {
 
 bool check_fans(const Context& ctx, Violations& out) {
   const Topology& topo = *ctx.topology;
-  const auto& tris = ctx.mesh.triangles;
+  const auto& tris = ctx.ltriangles();
   bool ok = true;
   // Vertices in order of first appearance in the triangle list, for memory locality.
   std::vector<uint8_t> seen(topo.vertex_count(), 0);
@@ -115,10 +127,10 @@ bool check_fans(const Context& ctx, Violations& out) {
       std::vector<uint32_t> ts;
       if (out.wants(kValid))  // a full scan, but only for the violations that are listed
         for (uint32_t t = 0; t < tris.size(); ++t)
-          if (tris[t][0] == v || tris[t][1] == v || tris[t][2] == v) ts.push_back(t);
-      out.add(
-          kValid, ts, {v},
-          "the triangles around vertex " + std::to_string(v) + " form more than one fan (bow-tie)");
+          if (tris[t][0] == v || tris[t][1] == v || tris[t][2] == v) ts.push_back(ctx.tid(t));
+      std::sort(ts.begin(), ts.end());
+      out.add(kValid, ts, {ctx.vid(v)},
+              "the triangles around vertex " + ctx.vname(v) + " form more than one fan (bow-tie)");
     }
   return ok;
 }

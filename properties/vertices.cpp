@@ -15,8 +15,8 @@ const std::string kVertices = "vertices";
 
 // A triangle using v, for the report (kNone when there is none or no adjacency).
 uint32_t some_triangle(const Context& ctx, uint32_t v) {
-  if (!ctx.topology || ctx.topology->degree(v) == 0) return kNone;
-  return Topology::triangle_of(ctx.topology->first_out(v));
+  if (!ctx.topology || ctx.local->local_of[v] == kNone) return kNone;
+  return ctx.tid(Topology::triangle_of(ctx.topology->first_out(ctx.local->local_of[v])));
 }
 
 // PSLGs: an input point inside a hole is legitimately used by no triangle. It is uncovered
@@ -27,7 +27,7 @@ bool uncovered(const Context& ctx, const Point& p) {
   int d = 0;
   for (const Cycle& c : ctx.cycles) {
     bool on = false;
-    d += winding(ctx.mesh.vertices, c, p, on);
+    d += winding(ctx.lpoints(), c, p, on);
     if (on) return false;
   }
   return d == 0;

@@ -9,6 +9,7 @@ circumspect_add_test(properties_tests properties SOURCES
   euler_test.cpp
   hull_test.cpp
   quality_test.cpp
+  relabel_test.cpp
   same_subdivision_test.cpp
   valid_test.cpp
   vertices_test.cpp

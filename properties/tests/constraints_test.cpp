@@ -1,5 +1,7 @@
 // constraints and constrained-delaunay: segments present whole or as collinear chains, missing
 // ones flagged with the edge that crosses them; constraint edges exempt from local Delaunay.
+// These inputs are point sets with a few constraints, so their domain is the convex hull
+// (keep_convex_hull; by Triangle's default the outside would reach every triangle).
 #include <catch2/catch.hpp>
 
 #include "properties/tests/fixtures.h"
@@ -9,7 +11,7 @@ using namespace circumspect::test;
 
 TEST_CASE("constraints flags a missing constraint", "[properties][constraints]") {
   Input in{unit_square(), {{0, 2}}, {}};
-  auto good = check_as(in, mesh_of(in.points, {{0, 1, 2}, {0, 2, 3}}), Expectation::cdt);
+  auto good = check_hull_domain(in, mesh_of(in.points, {{0, 1, 2}, {0, 2, 3}}), Expectation::cdt);
   INFO(dump(good));
   CHECK(good.ok());
   auto r = check_as(in, mesh_of(in.points, {{0, 1, 3}, {1, 2, 3}}), Expectation::cdt);
@@ -35,8 +37,8 @@ TEST_CASE("constraints accepts a segment as a chain of collinear subsegments",
           "[properties][constraints]") {
   SECTION("through an input point on it") {
     Input in{{{0, 0}, {1, 1}, {2, 2}, {2, 0}, {0, 2}}, {{0, 2}}, {}};
-    auto r = check_as(in, mesh_of(in.points, {{0, 3, 1}, {3, 2, 1}, {2, 4, 1}, {4, 0, 1}}),
-                      Expectation::cdt);
+    auto r = check_hull_domain(in, mesh_of(in.points, {{0, 3, 1}, {3, 2, 1}, {2, 4, 1}, {4, 0, 1}}),
+                               Expectation::cdt);
     INFO(dump(r));
     CHECK(r.ok());
   }
@@ -44,7 +46,7 @@ TEST_CASE("constraints accepts a segment as a chain of collinear subsegments",
     Input in{unit_square(), {{0, 2}}, {}};
     Mesh m = mesh_of(in.points, {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}});
     m.vertices.push_back({0.5, 0.5});
-    auto r = check_as(in, m, Expectation::conforming);
+    auto r = check_hull_domain(in, m, Expectation::conforming);
     INFO(dump(r));
     CHECK(r.ok());
     CHECK(flags(check_as(in, m, Expectation::cdt), "vertices", "extra vertex 4"));
@@ -70,7 +72,7 @@ TEST_CASE("constrained-delaunay flags a non-Delaunay unconstrained edge and exem
   auto r = check_as(Input{kite, {}, {}}, flipped, Expectation::cdt);
   INFO(dump(r));
   CHECK(flags(r, "constrained-delaunay", "edge (0, 2) is not locally Delaunay", {0, 1}, {0, 2}));
-  auto r2 = check_as(Input{kite, {{2, 0}}, {}}, flipped, Expectation::cdt);
+  auto r2 = check_hull_domain(Input{kite, {{2, 0}}, {}}, flipped, Expectation::cdt);
   INFO(dump(r2));
   CHECK(r2.ok());
   // Conforming does not exempt constraint edges.

@@ -13,7 +13,7 @@ namespace {
 // A 6 × 6 square with a 2 × 2 square hole in the middle, bounded by segments.
 Input framed_hole() {
   return Input{{{0, 0}, {6, 0}, {6, 6}, {0, 6}, {2, 2}, {4, 2}, {4, 4}, {2, 4}},
-               {{4, 5}, {5, 6}, {6, 7}, {7, 4}},
+               {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}},
                {{3, 2.5}}};  // below both diagonals of the inner square: in its lower triangle
 }
 
@@ -87,17 +87,61 @@ TEST_CASE("domain: a hole that reaches the hull leaves a pocket", "[properties][
   for (const auto& t : all)
     if (!notch(t)) kept.push_back(t);
   REQUIRE(kept.size() + 2 == all.size());
-  auto r = check_as(in, mesh_of(in.points, kept), Expectation::cdt);
+  SECTION("keeping the convex hull, the pocket needs its seed") {
+    auto r = check_hull_domain(in, mesh_of(in.points, kept), Expectation::cdt);
+    INFO(dump(r));
+    CHECK(r.ok());
+    in.holes.clear();
+    auto r2 = check_hull_domain(in, mesh_of(in.points, kept), Expectation::cdt);
+    INFO(dump(r2));
+    CHECK(flags(r2, "domain", "the pocket between the hull and the boundary from vertex 4 to 5"));
+    in.holes = {{2, 0.5}};
+    auto r3 = check_hull_domain(in, mesh_of(in.points, all), Expectation::cdt);
+    INFO(dump(r3));
+    CHECK(flags(r3, "domain", "hole seed 0 lies in triangle"));
+  }
+  SECTION("carving, the outside reaches the notch through the bottom edge") {
+    in.holes.clear();
+    auto r = check_as(in, mesh_of(in.points, kept), Expectation::cdt);
+    INFO(dump(r));
+    CHECK(flags(r, "domain", "hull edge (0, 4) is not on a segment"));  // and the rest of the hull
+  }
+  SECTION("carving, with the whole boundary made of segments: an enclosed notch needs a seed") {
+    in.holes.clear();
+    in.segments.insert(in.segments.end(), {{0, 4}, {4, 5}, {5, 1}, {1, 2}, {2, 3}, {3, 0}});
+    auto r = check_as(in, mesh_of(in.points, kept), Expectation::cdt);
+    INFO(dump(r));
+    CHECK(flags(r, "domain", "holds no hole seed"));
+  }
+}
+
+TEST_CASE("domain: by default the exterior of a concave domain is carved away",
+          "[properties][domain]") {
+  // A square with a V cut into its top: segments follow the polygon, the hull is the square.
+  Input in{{{0, 0}, {4, 0}, {4, 4}, {2, 2}, {0, 4}}, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 0}}, {}};
+  auto all = delaunay_of(in.points);
+  auto in_v = [](const Triangle& t) {
+    auto s = t;
+    std::sort(s.begin(), s.end());
+    return s == Triangle{2, 3, 4};
+  };
+  std::vector<Triangle> polygon;
+  for (const auto& t : all)
+    if (!in_v(t)) polygon.push_back(t);
+  REQUIRE(polygon.size() + 1 == all.size());
+  auto r = check_as(in, mesh_of(in.points, polygon), Expectation::cdt);
   INFO(dump(r));
   CHECK(r.ok());
-  in.holes.clear();
-  auto r2 = check_as(in, mesh_of(in.points, kept), Expectation::cdt);
+  // Keeping the V's triangle: it is reachable from the outside through hull edge (2, 4).
+  const uint32_t v = std::find_if(all.begin(), all.end(), in_v) - all.begin();
+  auto r2 = check_as(in, mesh_of(in.points, all), Expectation::cdt);
   INFO(dump(r2));
-  CHECK(flags(r2, "domain", "the pocket between the hull and the boundary from vertex 4 to 5"));
-  in.holes = {{2, 0.5}};
-  auto r3 = check_as(in, mesh_of(in.points, all), Expectation::cdt);
-  INFO(dump(r3));
-  CHECK(flags(r3, "domain", "hole seed 0 lies in triangle"));
+  CHECK(flags(r2, "domain", "hull edge (2, 4) is not on a segment", {v}));
+  CHECK(flags(r2, "domain", "1 triangles reachable from it"));
+  // With keep_convex_hull the polygon alone leaves an unseeded pocket, the full hull passes.
+  CHECK(flags(check_hull_domain(in, mesh_of(in.points, polygon), Expectation::cdt), "domain",
+              "holds no hole seed"));
+  CHECK(check_hull_domain(in, mesh_of(in.points, all), Expectation::cdt).ok());
 }
 
 TEST_CASE("domain flags a triangle outside the hull", "[properties][domain]") {

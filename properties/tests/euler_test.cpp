@@ -39,7 +39,7 @@ TEST_CASE("euler flags a gap and a disconnected point-set mesh", "[properties][e
 
 TEST_CASE("euler accepts a component with a hole (V - E + F = 0)", "[properties][euler]") {
   Input in{{{0, 0}, {6, 0}, {6, 6}, {0, 6}, {2, 2}, {4, 2}, {4, 4}, {2, 4}},
-           {{4, 5}, {5, 6}, {6, 7}, {7, 4}},
+           {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}},
            {{3, 3}}};
   auto tris = delaunay_of(in.points);
   std::erase_if(tris, [](const Triangle& t) { return t[0] >= 4 && t[1] >= 4 && t[2] >= 4; });

@@ -24,6 +24,13 @@ inline Report check_as(const Input& in, const Mesh& m, Expectation kind = Expect
   return properties::check(in, m, Expect{kind, 0, 0});
 }
 
+// PSLG meshes whose domain is the whole convex hull (minus holes): Triangle's -c.
+inline Report check_hull_domain(const Input& in, const Mesh& m, Expectation kind) {
+  Expect e{kind, 0, 0};
+  e.keep_convex_hull = true;
+  return properties::check(in, m, e);
+}
+
 // Every violation on one line each, for INFO().
 inline std::string dump(const std::vector<Violation>& vs) {
   std::ostringstream s;

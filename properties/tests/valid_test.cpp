@@ -156,7 +156,7 @@ TEST_CASE("valid accepts a PSLG mesh with a hole and rejects nested overlap",
           "[properties][valid]") {
   // Outer square 0..3, inner square 4..7; the ring between them.
   Input in{{{0, 0}, {6, 0}, {6, 6}, {0, 6}, {2, 2}, {4, 2}, {4, 4}, {2, 4}},
-           {{4, 5}, {5, 6}, {6, 7}, {7, 4}},
+           {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}},
            {{3, 3}}};
   auto all = delaunay_of(in.points);
   std::vector<Triangle> ring, inside;
@@ -175,4 +175,20 @@ TEST_CASE("valid accepts a PSLG mesh with a hole and rejects nested overlap",
   auto r2 = check_as(in, over, Expectation::conforming);
   INFO(dump(r2));
   CHECK(flags(r2, "valid", "covered 2 times", {static_cast<uint32_t>(ring.size())}));
+}
+
+TEST_CASE("valid handles a book of many triangles on one edge quickly", "[properties][valid]") {
+  // 20000 triangles on edge (0, 1), all counter-clockwise: a pathological overlap that a
+  // quadratic duplicate search would take minutes over.
+  std::vector<Point> p = {{0, 0}, {1, 0}};
+  std::vector<Triangle> tris;
+  for (uint32_t i = 0; i < 20000; ++i) {
+    p.push_back({0.5, 1.0 + i});
+    tris.push_back({0, 1, i + 2});
+  }
+  tris.push_back({0, 1, 2});  // and one exact repeat
+  auto in = points_input(p);
+  auto r = check_as(in, mesh_of(p, tris));
+  CHECK(flags(r, "valid", "edge (0, 1) is in 20001 triangles"));
+  CHECK(flags(r, "valid", "repeated triangle", {0, 20000}));
 }
