@@ -30,7 +30,7 @@ const std::vector<Implementation>& implementations() {
          return oracle::cgal_mesh(in, o.min_angle_deg, o.max_area);
        }},
       {"qhull", ImplKind::peer,
-       "Qhull (libqhull_r) lower hull of the lifted points, options d Qt Qbb Qc Qz",
+       "Qhull (libqhull_r) lower hull of the lifted points, options d Qt Qc Qz, input centred and scaled",
        [](const Input& in, const Options&) { return oracle::qhull_delaunay(in); }},
   };
   return all;

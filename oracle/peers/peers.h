@@ -11,7 +11,8 @@ namespace circumspect::oracle {
 // CGAL::Delaunay_triangulation_2 over the Exact_predicates_inexact_constructions_kernel.
 Mesh cgal_delaunay(const Input& input);
 
-// Qhull (libqhull_r): the lower hull of the points lifted to the paraboloid ("d Qt Qbb Qc Qz").
+// Qhull (libqhull_r): the lower hull of the points lifted to the paraboloid ("d Qt Qc Qz", on the points centred and scaled
+// into [-1, 1] by a power of two).
 // Qhull decides with floating-point tolerances, not exactly; on degenerate input its mesh may be
 // wrong, and that is what a peer is checked for. Throws std::runtime_error when Qhull fails.
 Mesh qhull_delaunay(const Input& input);

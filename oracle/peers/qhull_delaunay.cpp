@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -41,6 +43,30 @@ bool all_collinear(const Input& input, const std::vector<uint32_t>& distinct) {
   return true;
 }
 
+// Qhull works in floating point with tolerances relative to the input's extent, and rejects
+// extents near the ends of the double range (its 'Qbb' scaling overflows). It is given its best
+// chance: the points moved so that their bounding box is centred at the origin (rounded) and
+// scaled by a power of two (exact) into [-1, 1]. Its triangles are mapped back to the original
+// points, which are what the checkers judge.
+std::vector<coordT> centred_unit_coordinates(const Input& input, const std::vector<uint32_t>& ids) {
+  double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
+  for (uint32_t i : ids) {
+    lo_x = std::min(lo_x, input.points[i].x), hi_x = std::max(hi_x, input.points[i].x);
+    lo_y = std::min(lo_y, input.points[i].y), hi_y = std::max(hi_y, input.points[i].y);
+  }
+  double cx = lo_x / 2 + hi_x / 2, cy = lo_y / 2 + hi_y / 2;  // halves first: no overflow
+  double extent = std::max({hi_x / 2 - lo_x / 2, hi_y / 2 - lo_y / 2});
+  int e = 0;
+  std::frexp(extent, &e);  // extent < 2^e
+  std::vector<coordT> coords;
+  coords.reserve(2 * ids.size());
+  for (uint32_t i : ids) {
+    coords.push_back(std::ldexp(input.points[i].x - cx, -e));
+    coords.push_back(std::ldexp(input.points[i].y - cy, -e));
+  }
+  return coords;
+}
+
 }  // namespace
 
 Mesh qhull_delaunay(const Input& input) {
@@ -51,17 +77,12 @@ Mesh qhull_delaunay(const Input& input) {
   // here, so a Qhull error on input that is not flat stays an error.
   if (all_collinear(input, distinct)) return mesh;
 
-  std::vector<coordT> coords;
-  coords.reserve(2 * distinct.size());
-  for (uint32_t i : distinct) {
-    coords.push_back(input.points[i].x);
-    coords.push_back(input.points[i].y);
-  }
+  std::vector<coordT> coords = centred_unit_coordinates(input, distinct);
   MemoryFile errors;
   qhT qh_struct;
   qhT* qh = &qh_struct;
   qh_zero(qh, errors.get());
-  char flags[] = "qhull d Qt Qbb Qc Qz";
+  char flags[] = "qhull d Qt Qc Qz";
   int status = qh_new_qhull(qh, 2, static_cast<int>(distinct.size()), coords.data(), False, flags,
                             nullptr, errors.get());
   if (status == 0) {
