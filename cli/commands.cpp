@@ -53,26 +53,37 @@ int run_triangulate(const TriangulateArgs& args) {
 
 namespace {
 
-std::string describe(const properties::Violation& v) {
+// Violation lists are 0-based (Mesh indices); the user's files number from `index_base`, which
+// the reasons already use (Expect::index_base), so the lists are shown in it too.
+std::vector<uint64_t> numbered(const std::vector<uint32_t>& ids, unsigned index_base) {
+  std::vector<uint64_t> out(ids.begin(), ids.end());
+  for (uint64_t& id : out) id += index_base;
+  return out;
+}
+
+std::string describe(const properties::Violation& v, unsigned index_base) {
   std::string out = v.property + ":";
   auto list = [&](const char* what, const std::vector<uint32_t>& ids) {
     if (ids.empty()) return;
     out += std::string(" ") + what;
-    for (std::size_t i = 0; i < ids.size(); ++i) out += (i ? "," : " ") + std::to_string(ids[i]);
+    const std::vector<uint64_t> shown = numbered(ids, index_base);
+    for (std::size_t i = 0; i < shown.size(); ++i)
+      out += (i ? "," : " ") + std::to_string(shown[i]);
   };
   list("triangles", v.triangles);
   list("vertices", v.vertices);
   return out + ": " + v.reason;
 }
 
-void print_json(const properties::Report& report) {
+void print_json(const properties::Report& report, unsigned index_base) {
   nlohmann::json violations = nlohmann::json::array();
   for (const auto& v : report.violations)
     violations.push_back({{"property", v.property},
-                          {"triangles", v.triangles},
-                          {"vertices", v.vertices},
+                          {"triangles", numbered(v.triangles, index_base)},
+                          {"vertices", numbered(v.vertices, index_base)},
                           {"reason", v.reason}});
   nlohmann::json doc = {{"ok", report.ok()},
+                        {"index_base", index_base},
                         {"checked", report.checked},
                         {"violations", violations}};
   std::cout << doc.dump(2) << '\n';
@@ -83,9 +94,10 @@ void print_json(const properties::Report& report) {
 int run_check(const CheckArgs& args) {
   Input input;
   Mesh mesh;
+  unsigned index_base = 0;  // the mesh .node's: every index printed is in the user's numbering
   try {
     input = read_input(args.input);
-    mesh = read_mesh(args.meshbase);
+    mesh = read_mesh(args.meshbase, &index_base);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return usage;
@@ -94,11 +106,12 @@ int run_check(const CheckArgs& args) {
   expect.kind = properties::parse_expectation(args.expect);
   expect.min_angle_deg = args.min_angle_deg;
   expect.max_area = args.max_area;
+  expect.index_base = index_base;
   properties::Report report = properties::check(input, mesh, expect);
   if (args.json) {
-    print_json(report);
+    print_json(report, index_base);
   } else {
-    for (const auto& v : report.violations) std::cout << describe(v) << '\n';
+    for (const auto& v : report.violations) std::cout << describe(v, index_base) << '\n';
     if (report.ok())
       std::cout << "OK\n";
     else

@@ -144,7 +144,7 @@ Input read_input(const std::filesystem::path& path) {
                        "'; supported: .node, .poly, .off, .json");
 }
 
-Mesh read_mesh(const std::filesystem::path& base_or_file) {
+Mesh read_mesh(const std::filesystem::path& base_or_file, unsigned* index_base) {
   const fs::path base = mesh_base(base_or_file);
   const fs::path node_path = with_suffix(base, ".node");
   const detail::NumberedPoints node =
@@ -160,6 +160,7 @@ Mesh read_mesh(const std::filesystem::path& base_or_file) {
     mesh.segments = read_mesh_segments(poly_path, node);
   }
   mesh.vertices = node.points;
+  if (index_base) *index_base = node.base;
   return mesh;
 }
 

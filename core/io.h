@@ -46,7 +46,12 @@ Input read_input(const std::filesystem::path& path);
 // Reads a mesh: BASE.node (vertices), BASE.ele (triangles, in the .node's index base) and, when
 // it exists, BASE.poly (constrained subsegments). BASE may be given with or without extension.
 // Triangle corners beyond the .node's vertices are read as they are, for the checkers to flag.
-Mesh read_mesh(const std::filesystem::path& base);
+// When `index_base` is given it receives the number of the .node's first vertex (0 or 1; 1 for
+// an empty .node), so reports can name vertices as the user's files do. Triangles are numbered
+// in Triangle's files from the .ele's own first record number, which need not match; reports
+// name triangles in this same base, so one numbering serves vertices and triangles (the .ele's
+// record numbers are not kept, and an .ele written with a different base is unusual).
+Mesh read_mesh(const std::filesystem::path& base, unsigned* index_base = nullptr);
 
 // --- Writers ------------------------------------------------------------------------------
 // Writers number from 1 (Triangle's default) and write every coordinate with format_double.

@@ -56,6 +56,13 @@ struct Expect {
   // reachable from the outside without crossing a segment; with keep_convex_hull it is the whole
   // convex hull. Either way holes are removed, and an input without segments keeps its hull.
   bool keep_convex_hull = false;
+  // The number of the first vertex and triangle in the user's files; every index in a
+  // violation's reason text is shown in that numbering (the triangles/vertices vectors stay
+  // 0-based, as in Mesh). Input point indices are vertex numbers too (a mesh's first vertices
+  // are the input points), and input segment and hole indices are shown in the same base, as
+  // the .poly numbers its records. Counts, winding numbers, angles and areas are not indices.
+  // 0 or 1 in practice (core::read_mesh reports the .node's); any value is accepted.
+  unsigned index_base = 0;
 };
 
 struct Report {
@@ -78,14 +85,17 @@ Report check(const Input& input, const Mesh& mesh, const Expect& expect);
 // Brute-force empty-circle check, O(triangles × vertices): every distinct input point and every
 // used mesh vertex against every triangle's circumcircle (exact; a point on the circle is
 // legal). Independent of the adjacency the local check derives; meant for small meshes and as
-// a witness of `delaunay` in tests. Property name "delaunay".
-std::vector<Violation> delaunay_global(const Input& input, const Mesh& mesh);
+// a witness of `delaunay` in tests. Property name "delaunay". `index_base` as Expect's.
+std::vector<Violation> delaunay_global(const Input& input, const Mesh& mesh,
+                                       unsigned index_base = 0);
 
 // Whether two meshes of one input have the same Delaunay subdivision: in each, triangles are
 // merged across every edge whose four points are exactly cocircular; the resulting regions
 // (compared by their boundary edges, by coordinates) must be equal. Reports the first region
-// that differs, with its vertices. Property name "same-subdivision".
-std::vector<Violation> same_subdivision(const Input& input, const Mesh& a, const Mesh& b);
+// that differs, with its vertices. Property name "same-subdivision". `index_base` as Expect's
+// (for the vertex the reason names).
+std::vector<Violation> same_subdivision(const Input& input, const Mesh& a, const Mesh& b,
+                                        unsigned index_base = 0);
 
 // "dt" | "cdt" | "conforming" | "quality"; std::invalid_argument otherwise.
 Expectation parse_expectation(std::string_view text);

@@ -38,10 +38,9 @@ uint32_t step(const Context& ctx, uint32_t v, const Point& a, const Point& b, co
 MissingSegment diagnose(const Context& ctx, uint32_t s, uint32_t v, uint32_t a, uint32_t b,
                         const Point& pb) {
   const Topology& topo = *ctx.topology;
-  std::string name = "segment " + std::to_string(s) + " (" + std::to_string(a) + ", " +
-                     std::to_string(b) + ") is missing: ";
-  if (v == kNone)
-    return {s, {}, {a, b}, name + "vertex " + std::to_string(a) + " is in no triangle"};
+  std::string name =
+      "segment " + ctx.num(s) + " (" + ctx.num(a) + ", " + ctx.num(b) + ") is missing: ";
+  if (v == kNone) return {s, {}, {a, b}, name + "vertex " + ctx.num(a) + " is in no triangle"};
   MissingSegment m{
       s, {}, {a, b, ctx.vid(v)}, name + "no edge leaves vertex " + ctx.vname(v) + " along it"};
   bool found = false;
@@ -97,7 +96,7 @@ std::vector<MissingSegment> trace_constraints(Context& ctx) {
   for (uint32_t s = 0; s < ctx.input.segments.size(); ++s) {
     auto [i, j] = ctx.input.segments[s];
     if (i >= n || j >= n) {
-      missing.push_back({s, {}, {}, "segment " + std::to_string(s) + " has an index out of range"});
+      missing.push_back({s, {}, {}, "segment " + ctx.num(s) + " has an index out of range"});
       continue;
     }
     uint32_t a = ctx.points.rep[i], b = ctx.points.rep[j];
@@ -136,8 +135,7 @@ void check_mesh_segments(const Context& ctx, Violations& out) {
   const std::size_t V = ctx.mesh.vertices.size();
   for (uint32_t k = 0; k < ctx.mesh.segments.size(); ++k) {
     auto [u, v] = ctx.mesh.segments[k];
-    std::string name = "mesh segment " + std::to_string(k) + " (" + std::to_string(u) + ", " +
-                       std::to_string(v) + ")";
+    std::string name = "mesh segment " + ctx.num(k) + " (" + ctx.num(u) + ", " + ctx.num(v) + ")";
     if (u >= V || v >= V) {
       out.add(kConstraints, {}, {}, name + " has a vertex index out of range");
       continue;

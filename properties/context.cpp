@@ -26,11 +26,16 @@ std::vector<uint32_t> Context::tids(std::vector<uint32_t> ts) const {
   for (uint32_t& t : ts) t = tid(t);
   return ts;
 }
-std::string Context::vname(uint32_t v) const { return std::to_string(vid(v)); }
-std::string Context::tname(uint32_t t) const { return tri_text(tid(t), mesh.triangles[tid(t)]); }
-std::string Context::ename(uint32_t u, uint32_t v) const { return edge_text(vid(u), vid(v)); }
+std::string Context::num(uint64_t original) const { return index_text(original, base()); }
+std::string Context::tri(uint32_t t) const { return tri_text(t, mesh.triangles[t], base()); }
+std::string Context::vname(uint32_t v) const { return num(vid(v)); }
+std::string Context::tname(uint32_t t) const { return tri(tid(t)); }
+std::string Context::ename(uint32_t u, uint32_t v) const {
+  return edge_text(vid(u), vid(v), base());
+}
+// Sorted by original number, which the base does not reorder.
 std::string Context::sorted_ename(uint32_t u, uint32_t v) const {
-  return edge_text(std::min(vid(u), vid(v)), std::max(vid(u), vid(v)));
+  return edge_text(std::min(vid(u), vid(v)), std::max(vid(u), vid(v)), base());
 }
 
 const std::vector<uint32_t>& Context::hull() {

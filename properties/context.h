@@ -7,6 +7,9 @@
 // (vertices and triangles renumbered for locality). Topology, cycles and constraint chains are
 // in local numbers; violations must name original ones: vids()/tids() map lists, vname(),
 // tname() and ename() format them for reasons. Original-numbered data: mesh, used, at().
+// Reasons show every vertex, triangle, input point, segment and hole index in the user's
+// numbering (Expect::index_base): local names through vname/tname/ename, original ones through
+// num()/tri(). Violation::triangles and ::vertices stay 0-based original numbers.
 
 #include <cstdint>
 #include <optional>
@@ -72,6 +75,11 @@ struct Context {
   uint32_t tid(uint32_t t) const { return local->triangle_id[t]; }
   std::vector<uint32_t> vids(std::vector<uint32_t> vs) const;
   std::vector<uint32_t> tids(std::vector<uint32_t> ts) const;
+  unsigned base() const { return expect.index_base; }
+  // An original (0-based) vertex, triangle, input point, segment or hole index, as the user's
+  // files number it.
+  std::string num(uint64_t original) const;
+  std::string tri(uint32_t original_t) const;              // tri_text of an original triangle
   std::string vname(uint32_t v) const;                     // "17"
   std::string tname(uint32_t t) const;                     // "triangle 5 (17, 3, 8)", as given
   std::string ename(uint32_t u, uint32_t v) const;         // "edge (17, 3)"

@@ -36,7 +36,7 @@ void check_delaunay(Context& ctx, Violations& out, bool exempt_constraints) {
 
 namespace circumspect::properties {
 
-std::vector<Violation> delaunay_global(const Input& input, const Mesh& mesh) {
+std::vector<Violation> delaunay_global(const Input& input, const Mesh& mesh, unsigned index_base) {
   detail::Violations out;
   const auto& pts = mesh.vertices;
   std::vector<Point> witnesses = input.points;
@@ -60,8 +60,9 @@ std::vector<Violation> delaunay_global(const Input& input, const Mesh& mesh) {
     for (std::size_t w = 0; w < witnesses.size(); ++w) {
       if (o * oracle::incircle(a, b, c, witnesses[w]) <= 0) continue;
       out.add("delaunay", {t}, {tri[0], tri[1], tri[2], witness_index[w]},
-              "vertex " + std::to_string(witness_index[w]) +
-                  " is strictly inside the circumcircle of " + detail::tri_text(t, tri));
+              "vertex " + detail::index_text(witness_index[w], index_base) +
+                  " is strictly inside the circumcircle of " +
+                  detail::tri_text(t, tri, index_base));
     }
   }
   return out.take();

@@ -120,7 +120,7 @@ std::vector<std::vector<uint8_t>> check_boundary_edges(Context& ctx, Violations&
         for (uint32_t f : found) exterior[f] = 1;
         report_flood(ctx, std::move(found),
                      "hull " + ctx.ename(u, v) + " is not on a segment, so triangle " +
-                         std::to_string(ctx.tid(t)) + " is outside",
+                         ctx.num(ctx.tid(t)) + " is outside",
                      out);
       }
     }
@@ -143,8 +143,8 @@ void flood_from_seed(Context& ctx, std::size_t seed, Violations& out) {
       start.push_back(t);
   }
   if (start.empty()) return;
-  std::string what = "hole seed " + std::to_string(seed) + " lies in triangle " +
-                     std::to_string(ctx.tid(start[0])) + " (a hole)";
+  std::string what = "hole seed " + ctx.num(seed) + " lies in triangle " +
+                     ctx.num(ctx.tid(start[0])) + " (a hole)";
   report_flood(ctx, flood(ctx, std::move(start)), std::move(what), out);
 }
 
@@ -237,7 +237,7 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
       for (std::size_t j = 0; j <= m; ++j) verts.push_back(ctx.vid(cy.vertices[(first + j) % k]));
       out.add(kDomain, run_triangles(ctx, cy, first, m), verts,
               "gap: the pocket between the hull and the boundary from vertex " +
-                  std::to_string(verts.front()) + " to " + std::to_string(verts.back()) +
+                  ctx.num(verts.front()) + " to " + ctx.num(verts.back()) +
                   " holds no hole seed");
     }
   }

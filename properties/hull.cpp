@@ -56,8 +56,8 @@ void check_order(Context& ctx, const Boundary& cycle, std::size_t start, Violati
                            !(ctx.at(b) == a) && !(ctx.at(b) == c);
     if (!steiner_on_edge) {
       out.add(kHull, {cycle.triangles[(start + s) % k]}, {b, hull[next % h]},
-              "boundary vertex " + std::to_string(b) + " comes where hull vertex " +
-                  std::to_string(hull[next % h]) + " should");
+              "boundary vertex " + ctx.num(b) + " comes where hull vertex " +
+                  ctx.num(hull[next % h]) + " should");
       return;
     }
   }
@@ -86,7 +86,7 @@ void check_hull(Context& ctx, Violations& out) {
   for (uint32_t v : hull) {
     on_hull[v] = 1;
     if (!on_boundary[v]) {
-      out.add(kHull, {}, {v}, "hull vertex " + std::to_string(v) + " is not on the mesh boundary");
+      out.add(kHull, {}, {v}, "hull vertex " + ctx.num(v) + " is not on the mesh boundary");
       missing = true;
     }
   }
@@ -94,7 +94,7 @@ void check_hull(Context& ctx, Violations& out) {
     uint32_t v = cycle.vertices[s];
     if (!on_hull[v] && !(ctx.steiner_allowed && v >= n)) {
       out.add(kHull, {cycle.triangles[s]}, {v},
-              "boundary vertex " + std::to_string(v) + " is not on the convex hull");
+              "boundary vertex " + ctx.num(v) + " is not on the convex hull");
       missing = true;
     }
   }

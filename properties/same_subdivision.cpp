@@ -104,7 +104,7 @@ int compare(const Subdivision& s, uint32_t x, const Subdivision& t, uint32_t y) 
 }
 
 Violation describe(const Mesh& m, const Subdivision& s, uint32_t region, const char* self,
-                   const char* other) {
+                   const char* other, unsigned index_base) {
   Violation v{"same-subdivision", {}, {}, {}};
   for (uint32_t t = 0; t < m.triangles.size(); ++t)
     if (s.region_of[t] == region) {
@@ -115,13 +115,15 @@ Violation describe(const Mesh& m, const Subdivision& s, uint32_t region, const c
   v.vertices.erase(std::unique(v.vertices.begin(), v.vertices.end()), v.vertices.end());
   v.reason = std::string("a region of mesh ") + self + " (" + std::to_string(v.triangles.size()) +
              " triangles, " + std::to_string(v.vertices.size()) + " vertices, first " +
-             std::to_string(v.vertices.front()) + ") is not a region of mesh " + other;
+             detail::index_text(v.vertices.front(), index_base) + ") is not a region of mesh " +
+             other;
   return v;
 }
 
 }  // namespace
 
-std::vector<Violation> same_subdivision(const Input& /*input*/, const Mesh& a, const Mesh& b) {
+std::vector<Violation> same_subdivision(const Input& /*input*/, const Mesh& a, const Mesh& b,
+                                        unsigned index_base) {
   for (auto [m, name] : {std::pair{&a, "A"}, std::pair{&b, "B"}}) {
     std::string problem = mesh_problem(*m);
     if (!problem.empty())
@@ -133,8 +135,8 @@ std::vector<Violation> same_subdivision(const Input& /*input*/, const Mesh& a, c
     int c = i == sa.order.size()   ? 1
             : j == sb.order.size() ? -1
                                    : compare(sa, sa.order[i], sb, sb.order[j]);
-    if (c < 0) return {describe(a, sa, sa.order[i], "A", "B")};
-    if (c > 0) return {describe(b, sb, sb.order[j], "B", "A")};
+    if (c < 0) return {describe(a, sa, sa.order[i], "A", "B", index_base)};
+    if (c > 0) return {describe(b, sb, sb.order[j], "B", "A", index_base)};
     ++i, ++j;
   }
   return {};

@@ -55,7 +55,7 @@ bool check_indices(Context& ctx, Violations& out) {
     for (uint32_t v : tri)
       if (v >= V) {
         out.add(kValid, {t}, {},
-                tri_text(t, tri) + ": vertex index " + std::to_string(v) + " out of range (" +
+                ctx.tri(t) + ": vertex index " + ctx.num(v) + " out of range (" +
                     std::to_string(V) + " vertices)");
         in_range = ok = false;
       }
@@ -63,13 +63,13 @@ bool check_indices(Context& ctx, Violations& out) {
     for (uint32_t v : tri) ctx.used[v] = 1;
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
       out.add(kValid, {t}, {tri[0], tri[1], tri[2]},
-              tri_text(t, tri) + " repeats a vertex (zero area)");
+              ctx.tri(t) + " repeats a vertex (zero area)");
       ok = false;
     }
   }
   for (uint32_t v = 0; v < V; ++v)
     if (ctx.used[v] && (!std::isfinite(ctx.at(v).x) || !std::isfinite(ctx.at(v).y))) {
-      out.add(kValid, {}, {v}, "vertex " + std::to_string(v) + " has a non-finite coordinate");
+      out.add(kValid, {}, {v}, "vertex " + ctx.num(v) + " has a non-finite coordinate");
       ok = false;
     }
   return ok;

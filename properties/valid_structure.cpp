@@ -49,8 +49,7 @@ void report_repeats(const Context& ctx, std::vector<uint32_t> group, Violations&
     uint32_t t2 = ctx.tid(Topology::triangle_of(group[i + 1]));
     if (t1 > t2) std::swap(t1, t2);
     out.add(kValid, {t1, t2}, ctx.vids({s[0], s[1], s[2]}),
-            "repeated triangle: " + tri_text(t1, ctx.mesh.triangles[t1]) + " and " +
-                tri_text(t2, ctx.mesh.triangles[t2]));
+            "repeated triangle: " + ctx.tri(t1) + " and " + ctx.tri(t2));
   }
 }
 
@@ -71,8 +70,8 @@ void report_irregular(const Context& ctx, const std::vector<uint32_t>& group, Vi
     uint32_t t2 = ctx.tid(Topology::triangle_of(group[1]));
     if (t1 > t2) std::swap(t1, t2);
     out.add(kValid, {t1, t2}, ctx.vids({u, x}),
-            "directed " + ctx.ename(u, x) + " is used by triangles " + std::to_string(t1) +
-                " and " + std::to_string(t2) + " (they overlap)");
+            "directed " + ctx.ename(u, x) + " is used by triangles " + ctx.num(t1) + " and " +
+                ctx.num(t2) + " (they overlap)");
   }
   report_repeats(ctx, group, out);
 }
@@ -93,8 +92,7 @@ bool check_edge_use(const Context& ctx, Violations& out) {
     if (t1 < t2 && topo.origin(h) == s[0]) {
       uint32_t a = std::min(ctx.tid(t1), ctx.tid(t2)), b = std::max(ctx.tid(t1), ctx.tid(t2));
       out.add(kValid, {a, b}, ctx.vids({s[0], s[1], s[2]}),
-              "repeated triangle (reversed): " + tri_text(a, ctx.mesh.triangles[a]) + " and " +
-                  tri_text(b, ctx.mesh.triangles[b]));
+              "repeated triangle (reversed): " + ctx.tri(a) + " and " + ctx.tri(b));
       ok = false;
     }
   }

@@ -39,7 +39,7 @@ void check_input_points(const Context& ctx, Violations& out) {
   for (uint32_t i = 0; i < n; ++i)
     if (!(ctx.mesh.vertices[i] == in[i]))
       out.add(kVertices, {}, {i},
-              "mesh vertex " + std::to_string(i) + " is not at input point " + std::to_string(i));
+              "mesh vertex " + ctx.num(i) + " is not at input point " + ctx.num(i));
   const bool expect_triangles = ctx.points.expects_triangles();
   for (uint32_t i = 0; i < n; ++i) {
     uint32_t first = ctx.points.rep[i];
@@ -48,12 +48,12 @@ void check_input_points(const Context& ctx, Violations& out) {
         uint32_t t = some_triangle(ctx, i);
         out.add(kVertices, t == kNone ? std::vector<uint32_t>{} : std::vector<uint32_t>{t},
                 {i, first},
-                "vertex " + std::to_string(i) + " is a duplicate of input point " +
-                    std::to_string(first) + " but is used (the first copy must be)");
+                "vertex " + ctx.num(i) + " is a duplicate of input point " + ctx.num(first) +
+                    " but is used (the first copy must be)");
       }
     } else if (!ctx.used[i] && expect_triangles && !uncovered(ctx, in[i])) {
       out.add(kVertices, {}, {i},
-              "input point " + std::to_string(i) + " is not a vertex of any triangle");
+              "input point " + ctx.num(i) + " is not a vertex of any triangle");
     }
   }
 }
@@ -67,11 +67,11 @@ void check_steiner_points(const Context& ctx, Violations& out) {
   for (uint32_t v = n; v < V; ++v) {
     if (!ctx.steiner_allowed) {
       out.add(kVertices, {}, {v},
-              "extra vertex " + std::to_string(v) + " (a Steiner point; " +
+              "extra vertex " + ctx.num(v) + " (a Steiner point; " +
                   std::string(expectation_name(ctx.expect.kind)) + " allows none)");
     } else if (!ctx.used[v]) {
       out.add(kVertices, {}, {v},
-              "Steiner vertex " + std::to_string(v) + " is used by no triangle");
+              "Steiner vertex " + ctx.num(v) + " is used by no triangle");
     } else {
       located.push_back(v);
     }
@@ -84,7 +84,7 @@ void check_steiner_points(const Context& ctx, Violations& out) {
   for (std::size_t k = 1; k < located.size(); ++k)
     if (pts[located[k]] == pts[located[k - 1]])
       out.add(kVertices, {}, {located[k - 1], located[k]},
-              "vertices " + std::to_string(located[k - 1]) + " and " + std::to_string(located[k]) +
+              "vertices " + ctx.num(located[k - 1]) + " and " + ctx.num(located[k]) +
                   " are at the same location");
 }
 

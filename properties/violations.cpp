@@ -23,13 +23,16 @@ std::vector<Violation> Violations::take() {
   return std::move(list_);
 }
 
-std::string tri_text(uint32_t t, const Triangle& tri) {
-  return "triangle " + std::to_string(t) + " (" + std::to_string(tri[0]) + ", " +
-         std::to_string(tri[1]) + ", " + std::to_string(tri[2]) + ")";
+// 64-bit sum: a corner read as UINT32_MAX (an out-of-range index) stays exact in base 1.
+std::string index_text(uint64_t index, unsigned base) { return std::to_string(index + base); }
+
+std::string tri_text(uint32_t t, const Triangle& tri, unsigned base) {
+  return "triangle " + index_text(t, base) + " (" + index_text(tri[0], base) + ", " +
+         index_text(tri[1], base) + ", " + index_text(tri[2], base) + ")";
 }
 
-std::string edge_text(uint32_t a, uint32_t b) {
-  return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
+std::string edge_text(uint32_t a, uint32_t b, unsigned base) {
+  return "edge (" + index_text(a, base) + ", " + index_text(b, base) + ")";
 }
 
 }  // namespace circumspect::properties::detail

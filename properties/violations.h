@@ -29,8 +29,11 @@ class Violations {
   std::map<std::string, std::size_t> counts_;
 };
 
-// "t3 (0, 4, 7)"-style helpers for one-line reasons.
-std::string tri_text(uint32_t t, const Triangle& tri);
-std::string edge_text(uint32_t a, uint32_t b);
+// Helpers for one-line reasons. Indices are 0-based (as in Mesh) and are written as the user's
+// files number them: `base` is Expect::index_base. The base is a required argument so that no
+// reason can print an index without deciding its numbering.
+std::string index_text(uint64_t index, unsigned base);             // "17" for 16 in base 1
+std::string tri_text(uint32_t t, const Triangle& tri, unsigned base);  // "triangle 5 (17, 3, 8)"
+std::string edge_text(uint32_t a, uint32_t b, unsigned base);          // "edge (17, 3)"
 
 }  // namespace circumspect::properties::detail

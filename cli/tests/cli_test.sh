@@ -139,6 +139,21 @@ kite="0 0;2 -1;4 0;2 1"
 mesh k "$kite" "1 2 4;2 3 4"
 expect 0 "" -- "$bin" check "$tmp/k.node" "$tmp/k"
 mesh flipped "$kite" "1 2 3;1 3 4";                             flagged k flipped delaunay
+# Reports number vertices and triangles as the mesh files do: from 1 here (as `mesh` writes),
+# from 0 in a -z style copy of the same mesh. LIST is "triangles" or "vertices"; prints it sorted.
+listed() { grep '^delaunay: ' "$tmp/out" | sed -n "s/.* $1 \([0-9,]*\).*/\1/p" | tr ',' '\n' | sort -n | paste -sd, -; }
+expect 1 "" -- "$bin" check "$tmp/k.node" "$tmp/flipped"
+grep -q '^delaunay: .*: edge (1, 3) is not locally Delaunay' "$tmp/out" && pass || fail "1-based flipped edge: $(cat "$tmp/out")"
+[ "$(listed vertices)" = "1,2,3,4" ] && [ "$(listed triangles)" = "1,2" ] && pass || fail "1-based delaunay lists: $(cat "$tmp/out")"
+expect 1 "" -- "$bin" check --json "$tmp/k.node" "$tmp/flipped"
+grep -q '"index_base": 1' "$tmp/out" && grep -q '"reason": "edge (1, 3) is not locally Delaunay' "$tmp/out" && pass || fail "--json 1-based: $(cat "$tmp/out")"
+printf '4 2 0 0\n0 0 0\n1 2 -1\n2 4 0\n3 2 1\n' >"$tmp/flipped0.node"
+printf '2 3 0\n0 0 1 2\n1 0 2 3\n' >"$tmp/flipped0.ele"
+expect 1 "" -- "$bin" check "$tmp/flipped0.node" "$tmp/flipped0"
+grep -q '^delaunay: .*: edge (0, 2) is not locally Delaunay' "$tmp/out" && pass || fail "0-based flipped edge: $(cat "$tmp/out")"
+[ "$(listed vertices)" = "0,1,2,3" ] && [ "$(listed triangles)" = "0,1" ] && pass || fail "0-based delaunay lists: $(cat "$tmp/out")"
+expect 1 "" -- "$bin" check --json "$tmp/flipped0.node" "$tmp/flipped0"
+grep -q '"index_base": 0' "$tmp/out" && pass || fail "--json 0-based: $(cat "$tmp/out")"
 # Both diagonals of four cocircular points are Delaunay.
 mesh c4 "0 0;2 0;2 2;0 2" "1 2 3;1 3 4"
 mesh c4alt "0 0;2 0;2 2;0 2" "1 2 4;2 3 4"

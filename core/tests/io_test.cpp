@@ -175,6 +175,26 @@ TEST_CASE("read_mesh reads BASE.node, BASE.ele and an optional BASE.poly", "[io]
   require_error_containing([&] { read_mesh(dir / "absent"); }, 0, "cannot be opened");
 }
 
+TEST_CASE("read_mesh reports the index base of the mesh's .node", "[io][files][mesh]") {
+  TempDir dir;
+  unsigned base = 7;
+  write_file(dir / "one.node", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n");
+  write_file(dir / "one.ele", "1 3 0\n1 1 2 3\n");
+  CHECK(read_mesh(dir / "one", &base).triangles == std::vector<Triangle>{{0, 1, 2}});
+  CHECK(base == 1);
+  write_file(dir / "zero.node", "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n");
+  write_file(dir / "zero.ele", "1 3 0\n0 0 1 2\n");
+  CHECK(read_mesh(dir / "zero", &base).triangles == std::vector<Triangle>{{0, 1, 2}});
+  CHECK(base == 0);
+  // An empty .node has no first index: Triangle's default, 1.
+  write_file(dir / "empty.node", "0 2 0 0\n");
+  write_file(dir / "empty.ele", "0 3 0\n");
+  base = 7;
+  CHECK(read_mesh(dir / "empty", &base).triangles.empty());
+  CHECK(base == 1);
+  CHECK(read_mesh(dir / "zero").vertices.size() == 3);  // the out-parameter is optional
+}
+
 TEST_CASE("writers number from 1 and use the shortest round-trip text", "[io][write]") {
   CHECK(node_text({{0.1, -0.0}, {1e300, 5e-324}}) == "2 2 0 0\n1 0.1 -0\n2 1e+300 5e-324\n");
   Input input;

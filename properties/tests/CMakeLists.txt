@@ -8,6 +8,7 @@ circumspect_add_test(properties_tests properties SOURCES
   domain_test.cpp
   euler_test.cpp
   hull_test.cpp
+  index_base_test.cpp
   quality_test.cpp
   relabel_test.cpp
   same_subdivision_test.cpp
