@@ -8,3 +8,7 @@ circumspect_warnings(bench_predicates)
 add_executable(bench_check check_bench.cpp)
 target_link_libraries(bench_check PRIVATE circumspect::properties circumspect::peers circumspect::fuzz)
 circumspect_warnings(bench_check)
+
+add_executable(bench_oracle oracle_bench.cpp)
+target_link_libraries(bench_oracle PRIVATE circumspect::oracle)
+circumspect_warnings(bench_oracle)
