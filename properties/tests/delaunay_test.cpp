@@ -42,23 +42,11 @@ TEST_CASE("delaunay accepts both diagonals of a square", "[properties][delaunay]
 }
 
 TEST_CASE("delaunay accepts any triangulation of a cocircular grid", "[properties][delaunay]") {
-  const int N = 6;
-  std::vector<Point> p;
-  for (int j = 0; j <= N; ++j)
-    for (int i = 0; i <= N; ++i) p.push_back({double(i), double(j)});
+  std::vector<Point> p = lattice_points(6);
   auto in = points_input(p);
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 20; ++trial) {
-    std::vector<Triangle> tris;
-    for (uint32_t j = 0; j < N; ++j)
-      for (uint32_t i = 0; i < N; ++i) {
-        uint32_t a = j * (N + 1) + i, b = a + 1, c = a + N + 2, d = a + N + 1;
-        if (rng() & 1)
-          tris.insert(tris.end(), {{a, b, c}, {a, c, d}});
-        else
-          tris.insert(tris.end(), {{a, b, d}, {b, c, d}});
-      }
-    auto r = check_as(in, mesh_of(p, tris));
+    auto r = check_as(in, mesh_of(p, random_lattice_diagonals(6, rng)));
     INFO(dump(r));
     CHECK(r.ok());
   }

@@ -20,6 +20,30 @@ using properties::Violation;
 
 inline Input points_input(std::vector<Point> points) { return Input{std::move(points), {}, {}}; }
 
+// The (n+1)×(n+1) integer grid, row by row: every unit square's corners are cocircular.
+inline std::vector<Point> lattice_points(uint32_t n) {
+  std::vector<Point> p;
+  for (uint32_t j = 0; j <= n; ++j)
+    for (uint32_t i = 0; i <= n; ++i) p.push_back({double(i), double(j)});
+  return p;
+}
+
+// A triangulation of lattice_points(n) with each square's diagonal chosen at random: all of them
+// are Delaunay triangulations, with the same Delaunay subdivision (the squares).
+template <class Rng>
+std::vector<Triangle> random_lattice_diagonals(uint32_t n, Rng& rng) {
+  std::vector<Triangle> tris;
+  for (uint32_t j = 0; j < n; ++j)
+    for (uint32_t i = 0; i < n; ++i) {
+      uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      if (rng() & 1)
+        tris.insert(tris.end(), {{a, b, c}, {a, c, d}});
+      else
+        tris.insert(tris.end(), {{a, b, d}, {b, c, d}});
+    }
+  return tris;
+}
+
 inline Report check_as(const Input& in, const Mesh& m, Expectation kind = Expectation::dt) {
   return properties::check(in, m, Expect{kind, 0, 0});
 }

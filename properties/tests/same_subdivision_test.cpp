@@ -43,23 +43,10 @@ TEST_CASE("same-subdivision flags two different subdivisions", "[properties][sam
 TEST_CASE("same-subdivision: random diagonals of a lattice agree, a non-cocircular flip does not",
           "[properties][same-subdivision]") {
   const uint32_t N = 5;
-  std::vector<Point> p;
-  for (uint32_t j = 0; j <= N; ++j)
-    for (uint32_t i = 0; i <= N; ++i) p.push_back({double(i), double(j)});
+  std::vector<Point> p = lattice_points(N);
   auto in = points_input(p);
   std::mt19937_64 rng(3);
-  auto random_diagonals = [&] {
-    std::vector<Triangle> tris;
-    for (uint32_t j = 0; j < N; ++j)
-      for (uint32_t i = 0; i < N; ++i) {
-        uint32_t a = j * (N + 1) + i, b = a + 1, c = a + N + 2, d = a + N + 1;
-        if (rng() & 1)
-          tris.insert(tris.end(), {{a, b, c}, {a, c, d}});
-        else
-          tris.insert(tris.end(), {{a, b, d}, {b, c, d}});
-      }
-    return tris;
-  };
+  auto random_diagonals = [&] { return random_lattice_diagonals(N, rng); };
   Mesh first = mesh_of(p, random_diagonals());
   for (int k = 0; k < 10; ++k)
     CHECK(properties::same_subdivision(in, first, mesh_of(p, random_diagonals())).empty());
