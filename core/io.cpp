@@ -124,6 +124,15 @@ std::string read_file_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(name, 0, "cannot be opened: " + std::generic_category().message(errno));
   std::string text;
+  // A regular file is read in one piece into a string sized once: growing the string chunk by
+  // chunk copied a 10^6-vertex mesh several times over and touched fresh pages for every copy.
+  // The size is only a hint (the file may change meanwhile), so the read still stops at the end.
+  if (const auto size = fs::file_size(path, error); !error && fs::is_regular_file(path, error)) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    in.clear(in.rdstate() & ~std::ios::failbit & ~std::ios::eofbit);
+  }
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
