@@ -1,6 +1,7 @@
 #include "properties/input_points.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "oracle/exact.h"
@@ -12,6 +13,33 @@ struct Keyed {
   double x, y;
   uint32_t index;
 };
+
+// An unsigned key whose order is the order of the doubles, with -0.0 and 0.0 one key (adding
+// 0.0 turns -0.0 into 0.0), so equal keys are exactly equal values. Finite values only.
+uint64_t order_key(double v) {
+  uint64_t bits = std::bit_cast<uint64_t>(v + 0.0);
+  return (bits >> 63) ? ~bits : bits | (uint64_t{1} << 63);
+}
+
+// Sorts by (x, y, index) as the comparison sort did, by LSD radix on 16-bit digits of the y keys
+// then the x keys: each pass is stable and the records start in index order, so ties keep it.
+// A pass whose digit is the same for every record is skipped (the high bits often are).
+void sort_by_location(FlatVector<Keyed>& keyed) {
+  FlatVector<Keyed> tmp(keyed.size());
+  auto pass = [&](auto digit) {
+    std::vector<uint32_t> start(65537, 0);
+    for (const Keyed& r : keyed) ++start[digit(r) + 1];
+    for (uint32_t b = 0; b < 65536; ++b)
+      if (start[b + 1] == keyed.size()) return;  // every record in one bucket: nothing moves
+    for (uint32_t b = 0; b < 65536; ++b) start[b + 1] += start[b];
+    for (const Keyed& r : keyed) tmp[start[digit(r)]++] = r;
+    keyed.swap(tmp);
+  };
+  for (int shift = 0; shift < 64; shift += 16)
+    pass([shift](const Keyed& r) { return uint32_t(order_key(r.y) >> shift) & 0xFFFF; });
+  for (int shift = 0; shift < 64; shift += 16)
+    pass([shift](const Keyed& r) { return uint32_t(order_key(r.x) >> shift) & 0xFFFF; });
+}
 
 bool all_collinear(const FlatVector<Point>& sorted) {
   if (sorted.size() < 3) return true;
@@ -31,15 +59,10 @@ InputPoints analyze_points(const std::vector<Point>& points) {
       info.finite = false;
       return info;
     }
-  // Sorting (x, y, index) records keeps the comparisons in cache; ties by index put the first
-  // copy of each location first.
+  // Sorted by (x, y, index): ties by index put the first copy of each location first.
   FlatVector<Keyed> keyed(points.size());
   for (uint32_t i = 0; i < points.size(); ++i) keyed[i] = {points[i].x, points[i].y, i};
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    return a.index < b.index;
-  });
+  sort_by_location(keyed);
   info.rep.resize(points.size());
   info.distinct.reserve(points.size());
   info.distinct_at.reserve(points.size());
