@@ -2,7 +2,7 @@
 #   cmake -G Ninja -DCMAKE_BUILD_TYPE=Release <src> && ninja bench_predicates && ./bench/bench_predicates
 find_package(CGAL REQUIRED)
 add_executable(bench_predicates predicates_bench.cpp)
-target_link_libraries(bench_predicates PRIVATE circumspect::predicates circumspect::oracle CGAL::CGAL)
+target_link_libraries(bench_predicates PRIVATE circumspect::predicates circumspect::oracle circumspect::fuzz CGAL::CGAL)
 circumspect_warnings(bench_predicates)
 
 add_executable(bench_check check_bench.cpp)

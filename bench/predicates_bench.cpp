@@ -21,6 +21,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include "fuzz/generators.h"
 #include "oracle/exact.h"
 #include "predicates/kernel.h"
 
@@ -68,14 +69,7 @@ std::vector<Input> make_inputs() {
     const double t = angle(rng);
     p = {std::cos(t), std::sin(t)};
   }
-  const int64_t r = 32045;
-  for (int64_t x = -r; x <= r; ++x) {
-    const int64_t y2 = r * r - x * x;
-    const auto y = static_cast<int64_t>(std::llround(std::sqrt(static_cast<double>(y2))));
-    if (y * y != y2) continue;
-    lattice.push_back({double(x), double(y)});
-    if (y != 0) lattice.push_back({double(x), double(-y)});
-  }
+  lattice = circumspect::fuzz::lattice_circle(32045);
   std::vector<Input> in;
   in.push_back(make_input("uniform [0,1)^2", uniform, rng));
   in.push_back(make_input("near-cocircular", circle, rng));

@@ -71,21 +71,7 @@ Input grid_duplicates(std::size_t n, uint64_t seed) {
   return in;
 }
 
-// Integer points of x² + y² = r², r = 5·13·17·29 = 32045: 324 exactly cocircular points.
-std::vector<Point> lattice_circle(int64_t r) {
-  std::vector<Point> out;
-  for (int64_t x = -r; x <= r; ++x) {
-    int64_t y2 = r * r - x * x;
-    auto y = int64_t(std::llround(std::sqrt(double(y2))));
-    while (y * y > y2) --y;
-    while ((y + 1) * (y + 1) <= y2) ++y;
-    if (y * y != y2) continue;
-    out.push_back({double(x), double(y)});
-    if (y != 0) out.push_back({double(x), double(-y)});
-  }
-  return out;
-}
-
+// r = 5·13·17·29 = 32045 has 324 lattice points on its circle.
 Input lattice_circles(std::size_t n, uint64_t seed) {
   Stream s(seed);
   std::vector<Point> p = lattice_circle(32045);
@@ -256,6 +242,22 @@ Input mixture(std::size_t n, uint64_t seed) {
 }
 
 }  // namespace
+
+std::vector<Point> lattice_circle(int64_t r) {
+  std::vector<Point> out;
+  for (int64_t x = -r; x <= r; ++x) {
+    int64_t y2 = r * r - x * x;
+    // The rounded square root corrected to the exact integer one, so that no lattice point is
+    // missed or invented whatever sqrt's rounding.
+    auto y = int64_t(std::llround(std::sqrt(double(y2))));
+    while (y * y > y2) --y;
+    while ((y + 1) * (y + 1) <= y2) ++y;
+    if (y * y != y2) continue;
+    out.push_back({double(x), double(y)});
+    if (y != 0) out.push_back({double(x), double(-y)});
+  }
+  return out;
+}
 
 const std::vector<Family>& families() {
   static const std::vector<Family> all = {

@@ -28,4 +28,8 @@ const std::vector<Family>& families();
 // nullptr when there is no such family.
 const Family* find_family(std::string_view name);
 
+// Every integer point of x² + y² = r² (|r| below about 2^26, so r² is exact), ordered by x:
+// exactly cocircular points, many for r with many prime factors ≡ 1 mod 4 (5, 65, 32045 ...).
+std::vector<Point> lattice_circle(int64_t r);
+
 }  // namespace circumspect::fuzz

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "fuzz/generators.h"
 
 namespace circumspect::test {
 
@@ -67,18 +68,7 @@ inline Family kettner_incircle() {
   return f;
 }
 
-// All integer points on x^2 + y^2 = r^2.
-inline std::vector<Point> lattice_circle(int64_t r) {
-  std::vector<Point> pts;
-  for (int64_t x = -r; x <= r; ++x) {
-    const int64_t y2 = r * r - x * x;
-    const auto y = static_cast<int64_t>(std::llround(std::sqrt(static_cast<double>(y2))));
-    if (y * y != y2) continue;
-    pts.push_back({double(x), double(y)});
-    if (y != 0) pts.push_back({double(x), double(-y)});
-  }
-  return pts;
-}
+using fuzz::lattice_circle;  // all integer points of x^2 + y^2 = r^2
 
 template <class Rng>
 std::array<std::size_t, 4> distinct4(Rng& rng, std::size_t n) {
