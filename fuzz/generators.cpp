@@ -195,6 +195,19 @@ Input scaled(std::size_t n, uint64_t seed, int exponent) {
 Input tiny(std::size_t n, uint64_t seed) { return scaled(n, seed, -1040); }  // subnormals
 Input small(std::size_t n, uint64_t seed) { return scaled(n, seed, -1000); }  // ~1e-300
 Input huge(std::size_t n, uint64_t seed) { return scaled(n, seed, 1000); }   // ~1e300
+// ~1e150: coordinates are harmless, but incircle's fourth-degree products overflow.
+Input e150(std::size_t n, uint64_t seed) { return scaled(n, seed, 500); }
+
+// Coordinates from a few values around zero: both signed zeros (equal as numbers, so -0.0 and
+// +0.0 copies are duplicates), the smallest subnormals of both signs and ±1. Collinear triples
+// and exact duplicates everywhere.
+Input signed_zeros(std::size_t n, uint64_t seed) {
+  Stream s(seed);
+  static constexpr double values[] = {-1, -0x1p-1073, -0x1p-1074, -0.0, 0.0, 0x1p-1074, 0x1p-1073, 1};
+  std::vector<Point> p(n);
+  for (auto& q : p) q = {values[s.below(8)], values[s.below(8)]};
+  return of_points(std::move(p));
+}
 
 // Magnitudes from 2^-500 to 2^500 in one set, along rays from the origin.
 Input mixed_magnitudes(std::size_t n, uint64_t seed) {
@@ -277,6 +290,8 @@ const std::vector<Family>& families() {
       {"tiny", "jittered grid scaled by 2^-1040 (subnormal)", tiny},
       {"small", "jittered grid scaled by 2^-1000 (about 1e-300)", small},
       {"huge", "jittered grid scaled by 2^1000 (about 1e300)", huge},
+      {"e150", "jittered grid scaled by 2^500 (about 1e150: incircle products overflow)", e150},
+      {"signed-zeros", "coordinates among -1, -0, +0, 1 and the smallest subnormals", signed_zeros},
       {"mixed-magnitudes", "coordinates from 2^-500 to 2^500 in one set", mixed_magnitudes},
       {"clusters", "tight clusters of points a few ulps apart", clusters},
       {"convex", "integer points of the parabola y = x^2 (convex position)", convex},

@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/options.h"
 #include "core/types.h"
 
 namespace circumspect::predicates {
@@ -72,7 +73,8 @@ struct TierCounts {
 };
 TierCounts& tier_counts();  // this thread's counters; reset by assigning TierCounts{}
 
-enum class KernelId { naive, robust, exact };
+// The runtime choice is core's Kernel (core/options.h), so Options reaches a template directly.
+using KernelId = Kernel;
 // "naive" | "robust" | "exact"; throws std::invalid_argument naming the valid choices otherwise.
 KernelId parse_kernel(std::string_view name);
 std::string_view kernel_name(KernelId id);
