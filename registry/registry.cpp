@@ -1,5 +1,7 @@
 #include "registry/registry.h"
 
+#include "impl/bowyer_watson/bowyer_watson.h"
+#include "impl/dnc/dnc.h"
 #include "oracle/peers/peers.h"
 
 namespace circumspect {
@@ -16,6 +18,11 @@ std::string_view kind_name(ImplKind kind) {
 
 const std::vector<Implementation>& implementations() {
   static const std::vector<Implementation> all = {
+      {"bowyer-watson", ImplKind::dt,
+       "incremental Bowyer-Watson, BRIO order, ghost triangles (--kernel)",
+       [](const Input& in, const Options& o) { return impl::bowyer_watson(in, o); }},
+      {"dnc", ImplKind::dt, "Guibas-Stolfi divide and conquer on quad-edges (--kernel)",
+       [](const Input& in, const Options& o) { return impl::dnc(in, o); }},
       {"cgal", ImplKind::peer,
        "CGAL Delaunay_triangulation_2, exact predicates inexact constructions kernel",
        [](const Input& in, const Options&) { return oracle::cgal_delaunay(in); }},

@@ -1,0 +1,5 @@
+# The reference triangulators, one folder and one library each. An implementation links
+# core and predicates only: never oracle/, properties/, another implementation or CGAL.
+foreach(part bowyer_watson dnc)
+  add_subdirectory(${part})
+endforeach()
