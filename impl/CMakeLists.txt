@@ -1,5 +1,5 @@
 # The reference triangulators, one folder and one library each. An implementation links
 # core and predicates only: never oracle/, properties/, another implementation or CGAL.
-foreach(part bowyer_watson dnc)
+foreach(part bowyer_watson dnc flip sweep lift)
   add_subdirectory(${part})
 endforeach()

@@ -2,6 +2,9 @@
 
 #include "impl/bowyer_watson/bowyer_watson.h"
 #include "impl/dnc/dnc.h"
+#include "impl/flip/flip.h"
+#include "impl/lift/lift.h"
+#include "impl/sweep/sweep.h"
 #include "oracle/peers/peers.h"
 
 namespace circumspect {
@@ -23,6 +26,12 @@ const std::vector<Implementation>& implementations() {
        [](const Input& in, const Options& o) { return impl::bowyer_watson(in, o); }},
       {"dnc", ImplKind::dt, "Guibas-Stolfi divide and conquer on quad-edges (--kernel)",
        [](const Input& in, const Options& o) { return impl::dnc(in, o); }},
+      {"flip", ImplKind::dt, "Lawson flips from a sorted-sweep triangulation (--kernel)",
+       [](const Input& in, const Options& o) { return impl::flip(in, o); }},
+      {"sweep", ImplKind::dt, "sweep with flip legalisation (--kernel)",
+       [](const Input& in, const Options& o) { return impl::sweep(in, o); }},
+      {"lift", ImplKind::dt, "lower convex hull of the lifted points, own 3D hull (--kernel)",
+       [](const Input& in, const Options& o) { return impl::lift(in, o); }},
       {"cgal", ImplKind::peer,
        "CGAL Delaunay_triangulation_2, exact predicates inexact constructions kernel",
        [](const Input& in, const Options&) { return oracle::cgal_delaunay(in); }},

@@ -135,10 +135,13 @@ void naive_fails_visibly(const std::string& name) {
 
 CIRCUMSPECT_DT_TESTS("bowyer-watson")
 CIRCUMSPECT_DT_TESTS("dnc")
+CIRCUMSPECT_DT_TESTS("flip")
+CIRCUMSPECT_DT_TESTS("sweep")
+CIRCUMSPECT_DT_TESTS("lift")
 
 TEST_CASE("every dt implementation of ours is tested here", "[dt]") {
   int ours = 0;
   for (const auto& impl : implementations())
     if (impl.kind == ImplKind::dt) ++ours;
-  CHECK(ours == 2);
+  CHECK(ours == 5);
 }

@@ -17,7 +17,7 @@ TEST_CASE("the registry lists ours first, then the peers, each name once", "[reg
     if (impl.kind == ImplKind::peer) seen_peer = true;
     else CHECK_FALSE(seen_peer);  // ours come before every peer
   }
-  for (const char* name : {"bowyer-watson", "dnc", "cgal", "qhull"}) {
+  for (const char* name : {"bowyer-watson", "dnc", "flip", "sweep", "lift", "cgal", "qhull"}) {
     INFO(name);
     REQUIRE(find_implementation(name) != nullptr);
     CHECK(find_implementation(name)->name == name);
