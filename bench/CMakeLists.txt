@@ -12,3 +12,7 @@ circumspect_warnings(bench_check)
 add_executable(bench_oracle oracle_bench.cpp)
 target_link_libraries(bench_oracle PRIVATE circumspect::oracle)
 circumspect_warnings(bench_oracle)
+
+add_executable(bench_triangulate triangulate_bench.cpp)
+target_link_libraries(bench_triangulate PRIVATE circumspect::registry circumspect::impl_flip circumspect::properties circumspect::fuzz)
+circumspect_warnings(bench_triangulate)
