@@ -207,11 +207,12 @@ int main(int argc, char** argv) {
           previous.erase(name);
           continue;
         }
-        std::string growth = previous.count(name) ? std::to_string(m.seconds / previous[name]) : "";
-        if (!growth.empty()) growth.resize(std::min<std::size_t>(growth.size(), 5));
+        char growth[32] = "";
+        if (previous.count(name))
+          std::snprintf(growth, sizeof growth, "%.2f", m.seconds / previous[name]);
         std::printf("| %s | %zu | %s | %.0f | %.2f | %s | %.0f | %s |\n", family.c_str(),
                     input.points.size(), name.c_str(), m.seconds * 1e9 / points,
-                    m.seconds / base.seconds, growth.c_str(), double(m.peak_bytes) / points,
+                    m.seconds / base.seconds, growth, double(m.peak_bytes) / points,
                     m.verdict.c_str());
         std::fflush(stdout);
         previous[name] = m.seconds;
