@@ -25,6 +25,18 @@ uint64_t order_key(double v) {
 // then the x keys: each pass is stable and the records start in index order, so ties keep it.
 // A pass whose digit is the same for every record is skipped (the high bits often are).
 void sort_by_location(FlatVector<Keyed>& keyed) {
+  // Below a few thousand records the radix passes cost more than they save: each clears and
+  // scans a 65,537-entry bucket array (measured: 70% of a 64-point fuzz execution).
+  if (keyed.size() < 4096) {
+    std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+      uint64_t ax = order_key(a.x), bx = order_key(b.x);
+      if (ax != bx) return ax < bx;
+      uint64_t ay = order_key(a.y), by = order_key(b.y);
+      if (ay != by) return ay < by;
+      return a.index < b.index;
+    });
+    return;
+  }
   FlatVector<Keyed> tmp(keyed.size());
   auto pass = [&](auto digit) {
     std::vector<uint32_t> start(65537, 0);

@@ -41,6 +41,8 @@ Topology::Topology(std::span<const Triangle> triangles, std::size_t vertex_count
 // One bucket: the half-edges whose edge has the same smaller endpoint; sorted by the larger,
 // equal ones are the half-edges of one edge.
 void Topology::match_bucket(uint64_t* first, uint64_t* last) {
+  // An empty bucket may be a null range (a mesh with no triangles): `first + 1` would be UB.
+  if (last - first < 1) return;
   if (last - first > 24) {
     std::sort(first, last);
   } else {  // typical buckets hold about six half-edges: insertion sort

@@ -78,3 +78,16 @@ TEST_CASE("same-subdivision agrees with the brute-force oracle on random inputs"
     CHECK(properties::same_subdivision(in, sweep, oracle_mesh).empty() == sweep_delaunay);
   }
 }
+
+// Found by fuzz_differential under UBSan (corpus/fuzz_differential/few-points.node): meshes
+// without triangles made the edge matching offset a null bucket pointer.
+TEST_CASE("same-subdivision: meshes without triangles", "[properties][same-subdivision]") {
+  auto collinear = points_input({{0, 0}, {1, 1}, {2, 2}});
+  Mesh empty = mesh_of(collinear.points, {});
+  CHECK(properties::same_subdivision(collinear, empty, empty).empty());
+  auto in = points_input(unit_square());
+  Mesh two = mesh_of(in.points, {{0, 1, 2}, {0, 2, 3}});
+  Mesh none = mesh_of(in.points, {});
+  CHECK_FALSE(properties::same_subdivision(in, two, none).empty());
+  CHECK_FALSE(properties::same_subdivision(in, none, two).empty());
+}
