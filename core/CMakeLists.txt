@@ -6,5 +6,6 @@ circumspect_add_library(core SOURCES
   io_triangle.cpp
   line_reader.cpp
   number.cpp
+  svg.cpp
 )
 add_subdirectory(tests)
