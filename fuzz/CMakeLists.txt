@@ -1,37 +1,56 @@
-circumspect_add_library(fuzz SOURCES decode.cpp generators.cpp
+# circumspect::fuzz: generators, structural decoding, the point mutator (core, predicates,
+# oracle only), so that a triangulator's unit tests can use the generators without linking every
+# implementation.
+circumspect_add_library(fuzz SOURCES decode.cpp generators.cpp mutator.cpp
   DEPS circumspect::core circumspect::predicates circumspect::oracle)
-
-# circumspect_fuzz_target(NAME SOURCE)
-#   With CIRCUMSPECT_LIBFUZZER: a libFuzzer binary NAME. Otherwise: replay_NAME, the same target
-#   linked with the replay driver, and a CTest test that replays corpus/NAME/.
-function(circumspect_fuzz_target name source)
+# circumspect_fuzz_target(NAME SOURCE... [DEPS ...] [MUTATOR])
+#   With CIRCUMSPECT_LIBFUZZER: a libFuzzer binary NAME (MUTATOR adds the structure-aware point
+#   mutator, LLVMFuzzerCustomMutator). Otherwise: replay_NAME, the same target linked with the
+#   replay driver, and a CTest test that replays corpus/NAME/.
+set(CIRCUMSPECT_FUZZ_TARGETS "" CACHE INTERNAL "")
+# How a libFuzzer target links its engine; OSS-Fuzz and ClusterFuzzLite pass $LIB_FUZZING_ENGINE
+# (fuzz/build.sh), which may name another engine or a driver library.
+set(CIRCUMSPECT_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "link flags of the fuzzing engine")
+separate_arguments(circumspect_fuzz_engine UNIX_COMMAND "${CIRCUMSPECT_FUZZ_ENGINE}")
+function(circumspect_fuzz_target name)
+  cmake_parse_arguments(ARG "MUTATOR" "" "SOURCES;DEPS;DEFINES" ${ARGN})
   if(CIRCUMSPECT_LIBFUZZER)
-    add_executable(${name} ${source})
-    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
-    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${name} PRIVATE circumspect::fuzz)
-    circumspect_warnings(${name})
+    set(exe ${name})
+    set(sources ${ARG_SOURCES})
+    if(ARG_MUTATOR)
+      list(APPEND sources targets/point_mutator.cpp)
+    endif()
+    add_executable(${exe} ${sources})
+    target_link_options(${exe} PRIVATE ${circumspect_fuzz_engine})
   else()
-    add_executable(replay_${name} ${source} replay_main.cpp)
-    target_link_libraries(replay_${name} PRIVATE circumspect::fuzz)
-    circumspect_warnings(replay_${name})
+    set(exe replay_${name})
+    add_executable(${exe} ${ARG_SOURCES} replay_main.cpp)
     if(CIRCUMSPECT_TESTS)
       add_test(NAME replay.${name}
-               COMMAND replay_${name} ${PROJECT_SOURCE_DIR}/corpus/${name})
+               COMMAND ${exe} ${PROJECT_SOURCE_DIR}/corpus/${name})
       set_tests_properties(replay.${name} PROPERTIES LABELS fuzz)
     endif()
   endif()
+  target_link_libraries(${exe} PRIVATE circumspect::fuzz ${ARG_DEPS})
+  target_compile_definitions(${exe} PRIVATE ${ARG_DEFINES})
+  circumspect_warnings(${exe})
+  set(CIRCUMSPECT_FUZZ_TARGETS ${CIRCUMSPECT_FUZZ_TARGETS} ${exe} CACHE INTERNAL "")
 endfunction()
 
 add_subdirectory(tests)
 
-circumspect_fuzz_target(fuzz_predicates targets/fuzz_predicates.cpp)
-circumspect_fuzz_target(fuzz_io targets/fuzz_io.cpp)
+circumspect_fuzz_target(fuzz_predicates SOURCES targets/fuzz_predicates.cpp)
+circumspect_fuzz_target(fuzz_io SOURCES targets/fuzz_io.cpp)
+# One target per reference triangulator: the same source, the implementation named at build time.
+foreach(impl bowyer-watson dnc flip sweep lift)
+  string(REPLACE "-" "_" id ${impl})
+  circumspect_fuzz_target(fuzz_${id} SOURCES targets/fuzz_impl.cpp MUTATOR
+    DEPS circumspect::registry circumspect::properties
+    DEFINES CIRCUMSPECT_FUZZ_IMPL="${impl}")
+endforeach()
+circumspect_fuzz_target(fuzz_differential SOURCES targets/fuzz_differential.cpp MUTATOR
+  DEPS circumspect::registry circumspect::properties)
 
 # `fuzz_targets` builds every target in either mode.
 add_custom_target(fuzz_targets)
-if(CIRCUMSPECT_LIBFUZZER)
-  add_dependencies(fuzz_targets fuzz_predicates fuzz_io)
-else()
-  add_dependencies(fuzz_targets replay_fuzz_predicates replay_fuzz_io)
-endif()
+add_dependencies(fuzz_targets ${CIRCUMSPECT_FUZZ_TARGETS})

@@ -1,1 +1,2 @@
-circumspect_add_test(fuzz_tests fuzz SOURCES generators_test.cpp DEPS circumspect::fuzz)
+circumspect_add_test(fuzz_tests fuzz SOURCES generators_test.cpp mutator_test.cpp
+  DEPS circumspect::fuzz)
