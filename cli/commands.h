@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/options.h"
 
@@ -36,5 +37,43 @@ struct GenArgs {
   bool list = false;
 };
 int run_gen(const GenArgs& args);
+
+struct RunArgs {
+  std::string impls;                     // comma list, "all", or empty (ours)
+  Kernel kernel = Kernel::robust;
+  std::vector<std::string> corpus;       // default: the bundled corpus
+  bool no_corpus = false;
+  std::string families;                  // comma list, "all", or empty (all)
+  std::string sizes;                     // comma list; empty = the default ladder
+  double seconds = 150;
+  double case_seconds = 20;
+  std::size_t memory_mb = 4096;
+  unsigned jobs = 0;
+  std::string shard;                     // "I/N", 1-based
+  std::string json, junit, report, save;
+  bool no_shrink = false, no_save = false, quiet = false;
+};
+int run_run(const RunArgs& args);
+
+struct ShrinkArgs {
+  std::string input, impl, output, expect;
+  Kernel kernel = Kernel::robust;
+  double seconds = 60;
+  double case_seconds = 20;
+};
+int run_shrink(const ShrinkArgs& args);
+
+struct RenderArgs {
+  std::string input, meshbase, output, expect = "dt", layout = "auto";
+  double min_angle_deg = 0, max_area = 0;
+};
+int run_render(const RenderArgs& args);
+
+struct CorpusArgs {
+  std::vector<std::string> units;
+  std::string output;
+  std::size_t max_points = 64;
+};
+int run_corpus_readable(const CorpusArgs& args);
 
 }  // namespace circumspect::cli

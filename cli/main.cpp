@@ -15,15 +15,15 @@ namespace {
 
 using namespace circumspect;
 
+const std::map<std::string, Kernel>& kernel_names();
+
 void add_triangulate(CLI::App& app, cli::TriangulateArgs& args) {
   auto* cmd = app.add_subcommand("triangulate", "Triangulate INPUT with one implementation, "
                                                 "writing OUTBASE.node/.ele (and .poly)");
   cmd->add_option("--impl", args.impl, "implementation (see `circumspect impls`)")
       ->capture_default_str();
-  static const std::map<std::string, Kernel> kernels = {
-      {"robust", Kernel::robust}, {"naive", Kernel::naive}, {"exact", Kernel::exact}};
   cmd->add_option("--kernel", args.options.kernel, "predicates: robust, naive or exact")
-      ->transform(CLI::CheckedTransformer(kernels, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(kernel_names(), CLI::ignore_case))
       ->default_str("robust");
   cmd->add_option("--min-angle", args.options.min_angle_deg, "refinement: smallest angle (degrees)")
       ->check(CLI::Range(0.0, 60.0));
@@ -58,6 +58,91 @@ void add_gen(CLI::App& app, cli::GenArgs& args) {
   cmd->add_option("-o", args.output, "output file (.node or .poly)");
 }
 
+const std::map<std::string, Kernel>& kernel_names() {
+  static const std::map<std::string, Kernel> kernels = {
+      {"robust", Kernel::robust}, {"naive", Kernel::naive}, {"exact", Kernel::exact}};
+  return kernels;
+}
+
+void add_run(CLI::App& app, cli::RunArgs& args) {
+  auto* cmd = app.add_subcommand(
+      "run", "The campaign: every implementation on the corpus and every input family, each case "
+             "in a child process, certified with exact arithmetic and cross-checked with CGAL; "
+             "failures shrunk and saved");
+  cmd->add_option("--impl", args.impls,
+                  "implementations, comma-separated, or 'all' (default: every one of ours)");
+  cmd->add_option("--kernel", args.kernel, "predicates of ours: robust, naive or exact")
+      ->transform(CLI::CheckedTransformer(kernel_names(), CLI::ignore_case))
+      ->default_str("robust");
+  cmd->add_option("--corpus", args.corpus, "corpus directories or files (default: the bundled "
+                                           "corpus)");
+  cmd->add_flag("--no-corpus", args.no_corpus, "run the families only");
+  cmd->add_option("--families", args.families, "families, comma-separated, or 'all'");
+  cmd->add_option("--sizes", args.sizes, "point counts, comma-separated (default 3 … 100000)");
+  cmd->add_option("--seconds", args.seconds, "time budget of the whole run, shrinking included")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--case-seconds", args.case_seconds, "time limit per case (a hang is a finding)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--memory-mb", args.memory_mb, "address-space limit per case")
+      ->capture_default_str()->check(CLI::Range(std::size_t{64}, std::size_t{1} << 22));
+  cmd->add_option("--jobs", args.jobs, "cases at once (default: one per core)");
+  cmd->add_option("--shard", args.shard, "run shard I of N (1-based), to split across CI jobs");
+  cmd->add_option("--json", args.json, "write the results as JSON to FILE");
+  cmd->add_option("--junit", args.junit, "write the results as JUnit XML to FILE");
+  cmd->add_option("--report", args.report, "write an HTML report with pictures to DIR");
+  cmd->add_option("--save", args.save, "save shrunk findings in DIR (default: CORPUS/findings)");
+  cmd->add_flag("--no-save", args.no_save, "do not save findings");
+  cmd->add_flag("--no-shrink", args.no_shrink, "report failing cases as they are");
+  cmd->add_flag("--quiet", args.quiet, "no progress on stderr");
+}
+
+void add_shrink(CLI::App& app, cli::ShrinkArgs& args) {
+  auto* cmd = app.add_subcommand("shrink", "Shrink a failing INPUT to a small input that fails "
+                                           "the same way (same property, or same crash)");
+  cmd->add_option("INPUT", args.input, "failing input (.node .poly .off .json)")->required();
+  cmd->add_option("--impl", args.impl, "implementation (see `circumspect impls`)")->required();
+  cmd->add_option("--expect", args.expect, "what its meshes claim to be (default: its kind's)")
+      ->check(CLI::IsMember({"dt", "cdt", "conforming", "quality"}));
+  cmd->add_option("--kernel", args.kernel, "predicates of ours: robust, naive or exact")
+      ->transform(CLI::CheckedTransformer(kernel_names(), CLI::ignore_case))
+      ->default_str("robust");
+  cmd->add_option("-o", args.output, "write the shrunk input to OUT (.node or .poly)");
+  cmd->add_option("--seconds", args.seconds, "time budget")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--case-seconds", args.case_seconds, "time limit per candidate")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+}
+
+void add_render(CLI::App& app, cli::RenderArgs& args) {
+  auto* cmd = app.add_subcommand("render", "Draw INPUT (and the mesh MESHBASE, its violations "
+                                           "highlighted) as SVG");
+  cmd->add_option("INPUT", args.input, "input file (.node .poly .off .json)")->required();
+  cmd->add_option("MESHBASE", args.meshbase, "mesh base name (or its .ele/.node)");
+  cmd->add_option("-o", args.output, "output .svg file")->required();
+  cmd->add_option("--expect", args.expect, "what the mesh claims to be")
+      ->check(CLI::IsMember({"dt", "cdt", "conforming", "quality"}))->capture_default_str();
+  cmd->add_option("--min-angle", args.min_angle_deg, "quality: smallest angle (degrees)")
+      ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--max-area", args.max_area, "quality: largest triangle area")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--layout", args.layout, "auto, exact, or rank (order of coordinates kept, "
+                                           "distances not)")
+      ->check(CLI::IsMember({"auto", "exact", "rank"}))->capture_default_str();
+}
+
+void add_corpus(CLI::App& app, cli::CorpusArgs& args) {
+  auto* cmd = app.add_subcommand("corpus", "Corpus tools");
+  auto* readable = cmd->add_subcommand(
+      "readable", "Turn libFuzzer units of a point target into readable .node files (same points, "
+                  "exact doubles); text units are kept as they are");
+  readable->add_option("UNIT", args.units, "unit files or directories")->required();
+  readable->add_option("-o", args.output, "output directory")->required();
+  readable->add_option("--max-points", args.max_points, "as the target decodes (64; 16 for "
+                                                        "fuzz_predicates)")
+      ->capture_default_str();
+  cmd->require_subcommand(1);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,6 +159,14 @@ int main(int argc, char** argv) {
   add_check(app, check);
   cli::GenArgs gen;
   add_gen(app, gen);
+  cli::RunArgs run;
+  add_run(app, run);
+  cli::ShrinkArgs shrink;
+  add_shrink(app, shrink);
+  cli::RenderArgs render;
+  add_render(app, render);
+  cli::CorpusArgs corpus;
+  add_corpus(app, corpus);
 
   try {
     app.parse(argc, argv);
@@ -84,5 +177,9 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("impls")) return cli::run_impls();
   if (app.got_subcommand("triangulate")) return cli::run_triangulate(triangulate);
   if (app.got_subcommand("gen")) return cli::run_gen(gen);
+  if (app.got_subcommand("run")) return cli::run_run(run);
+  if (app.got_subcommand("shrink")) return cli::run_shrink(shrink);
+  if (app.got_subcommand("render")) return cli::run_render(render);
+  if (app.got_subcommand("corpus")) return cli::run_corpus_readable(corpus);
   return cli::run_check(check);
 }

@@ -1,8 +1,17 @@
-# circumspect::fuzz: generators, structural decoding, the point mutator (core, predicates,
-# oracle only), so that a triangulator's unit tests can use the generators without linking every
-# implementation.
+# Two libraries, so that a triangulator's unit tests can use the generators without linking every
+# implementation:
+#   circumspect::fuzz      generators, structural decoding, the point mutator (core, predicates,
+#                          oracle only)
+#   circumspect::campaign  the shrinker, the sandbox that runs a case in a child process, and the
+#                          `run` campaign (adds the registry and the checkers)
 circumspect_add_library(fuzz SOURCES decode.cpp generators.cpp mutator.cpp
   DEPS circumspect::core circumspect::predicates circumspect::oracle)
+find_package(nlohmann_json REQUIRED)
+circumspect_add_library(campaign SOURCES shrink.cpp sandbox.cpp campaign.cpp report.cpp
+  DEPS circumspect::fuzz circumspect::registry circumspect::properties)
+# nlohmann-json carries verdicts from a case's child process and writes the JSON report.
+target_link_libraries(circumspect_campaign PRIVATE nlohmann_json::nlohmann_json)
+
 # circumspect_fuzz_target(NAME SOURCE... [DEPS ...] [MUTATOR])
 #   With CIRCUMSPECT_LIBFUZZER: a libFuzzer binary NAME (MUTATOR adds the structure-aware point
 #   mutator, LLVMFuzzerCustomMutator). Otherwise: replay_NAME, the same target linked with the

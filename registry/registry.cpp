@@ -40,12 +40,14 @@ const std::vector<Implementation>& implementations() {
        "CGAL Constrained_Delaunay_triangulation_2, Epick, crossing constraints split",
        [](const Input& in, const Options& o) {
          return oracle::cgal_constrained_delaunay(in, o.keep_convex_hull);
-       }},
+       },
+       "cdt"},
       {"cgal-mesh", ImplKind::peer,
        "CGAL Delaunay_mesher_2 (--min-angle, --max-area as an edge bound)",
        [](const Input& in, const Options& o) {
          return oracle::cgal_mesh(in, o.min_angle_deg, o.max_area);
-       }},
+       },
+       "quality"},
       {"qhull", ImplKind::peer,
        "Qhull (libqhull_r) lower hull of the lifted points, options d Qt Qc Qz, input centred and scaled",
        [](const Input& in, const Options&) { return oracle::qhull_delaunay(in); }},

@@ -22,6 +22,9 @@ struct Implementation {
   std::string description;
   // Throws (std::exception) when it cannot produce a mesh: a finding, not a pass.
   std::function<Mesh(const Input&, const Options&)> triangulate;
+  // What its meshes claim to be, as `circumspect check --expect` names it: "dt", "cdt" or
+  // "quality". The campaign certifies each subject's meshes against this.
+  std::string expect = "dt";
 };
 
 // In a fixed order: ours first, then the peers.

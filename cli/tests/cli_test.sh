@@ -167,5 +167,47 @@ mesh dup "0 0;2 0;0 2;2 0" "1 2 3"
 expect 0 "" -- "$bin" check "$tmp/dup.node" "$tmp/dup"
 mesh dupsecond "0 0;2 0;0 2;2 0" "1 4 3";                       flagged dup dupsecond vertices
 
+# run: bad usage is exit 2 with a reason; a small clean campaign is exit 0 with its matrix; the
+# naive kernel makes findings (exit 1 or 3), each saved, shrunk and readable again.
+expect 2 "--shard wants I/N" -- "$bin" run --shard 3/2 --no-corpus
+expect 2 "no implementation named 'nonesuch'" -- "$bin" run --impl nonesuch --no-corpus
+expect 2 "no family named 'nonesuch'" -- "$bin" run --families nonesuch --no-corpus
+expect 2 "no such file or directory" -- "$bin" run --corpus "$tmp/no-such-corpus"
+expect 0 "" -- "$bin" run --impl dnc,flip --families grid,lattice-circle --sizes 4,40 --no-corpus \
+  --quiet --json "$tmp/run.json" --junit "$tmp/run.xml" --report "$tmp/report"
+grep -q '^lattice-circle *8 ok *8 ok' "$tmp/out" && grep -q '"clean": true' "$tmp/run.json" \
+  && grep -q '<testsuite name="flip" tests="2" failures="0"' "$tmp/run.xml" \
+  && [ -f "$tmp/report/index.html" ] && pass || fail "clean run output: $(cat "$tmp/out")"
+"$bin" run --impl flip --kernel naive --families kettner --sizes 8,16,32 --no-corpus --quiet \
+  --save "$tmp/found" >"$tmp/out" 2>"$tmp/err"
+status=$?
+saved=$(ls "$tmp/found"/flip-naive-kettner-*.node 2>/dev/null | head -1)
+if [ "$status" -ne 1 ] && [ "$status" -ne 3 ]; then fail "naive run: exit $status: $(cat "$tmp/out")"
+elif [ -z "$saved" ] || ! grep -q '^FINDING 1: flip' "$tmp/out"; then fail "naive run saved nothing: $(cat "$tmp/out")"
+else pass; fi
+# shrink: the saved finding still fails the same way and stays small; a passing input has nothing
+# to shrink (exit 0).
+if [ -n "$saved" ]; then
+  "$bin" shrink "$saved" --impl flip --kernel naive -o "$tmp/shrunk.node" >"$tmp/out" 2>"$tmp/err"
+  status=$?
+  points=$(grep -v '^#' "$tmp/shrunk.node" | head -1 | cut -d' ' -f1)
+  { [ "$status" -eq 1 ] || [ "$status" -eq 3 ]; } && [ "$points" -le 8 ] \
+    && grep -q 'options.kernel = circumspect::Kernel::naive' "$tmp/out" && pass \
+    || fail "shrink: exit $status, $points points: $(head -c 400 "$tmp/out")"
+fi
+expect 0 "" -- "$bin" shrink "$tmp/c4.node" --impl dnc
+grep -q 'nothing to shrink' "$tmp/out" && pass || fail "shrink of a passing input: $(cat "$tmp/out")"
+# render: a picture of a good mesh is exit 0, of a broken one exit 1 with its violations drawn.
+expect 0 "" -- "$bin" render "$tmp/c4.node" "$tmp/c4" -o "$tmp/c4.svg"
+head -c 200 "$tmp/c4.svg" | grep -q '<svg' && pass || fail "render wrote no svg"
+expect 1 "" -- "$bin" render "$tmp/line.node" "$tmp/lineflat" -o "$tmp/flat.svg"
+grep -q 'violations drawn' "$tmp/out" && grep -q 'valid' "$tmp/flat.svg" && pass || fail "render of a broken mesh: $(cat "$tmp/out")"
+# corpus readable: a binary unit becomes a .node file with the same points.
+printf '\000\000\000\000\000\000\000\000\000\000\360\077\000\000\000\000\000\000\000\100' >"$tmp/unit"
+mkdir -p "$tmp/readable"
+expect 0 "" -- "$bin" corpus readable "$tmp/unit" -o "$tmp/readable"
+node=$(ls "$tmp/readable"/fuzz-*.node | head -1)
+grep -q '^1 1 2$' "$node" && pass || fail "corpus readable: $(cat "$node")"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
