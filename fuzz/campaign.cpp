@@ -439,12 +439,23 @@ CampaignResult run_campaign(const CampaignOptions& options) {
     options.progress(progress);
   };
 
-  // The first failure of each (implementation, kind, property) is shrunk; later ones only count.
-  std::map<std::tuple<std::size_t, Verdict::Kind, std::string>, bool> seen;
+  // The first failure of each (implementation, kind, property) is shrunk; later ones only count,
+  // unless its shrunk input is still above kSmall points: then up to kAttempts smaller failing
+  // cases of the same kind are shrunk too, and the smallest result is the finding (a failure
+  // can be 1-minimal at many points in one case and tiny in another).
+  constexpr std::size_t kSmall = 8, kAttempts = 3;
+  struct Seen {
+    std::size_t attempts = 0;
+    std::size_t finding = SIZE_MAX;  // index into result.findings once shrunk
+    std::size_t smallest_case = SIZE_MAX;  // points of the smallest case shrunk so far
+  };
+  using Key = std::tuple<std::size_t, Verdict::Kind, std::string>;
+  std::map<Key, Seen> seen;
   struct ToShrink {
     std::size_t subject;
     std::size_t failure;  // index into result.failures
     Input input;
+    Key key;
   };
   std::vector<ToShrink> to_shrink;
 
@@ -480,9 +491,15 @@ CampaignResult run_campaign(const CampaignOptions& options) {
       ++cell.failed;
       auto key = std::make_tuple(s, v.kind, v.property);
       result.failures.push_back(Failure{result.impls[s], k.origin, k.input.points.size(), v});
-      if (!seen[key]) {
-        seen[key] = true;
-        to_shrink.push_back(ToShrink{s, result.failures.size() - 1, k.input});
+      Seen& known = seen[key];
+      bool wanted = known.attempts == 0 ||
+                    (known.attempts < kAttempts && known.finding != SIZE_MAX &&
+                     result.findings[known.finding].input.points.size() > kSmall &&
+                     k.input.points.size() < known.smallest_case);
+      if (wanted) {
+        ++known.attempts;
+        known.smallest_case = std::min(known.smallest_case, k.input.points.size());
+        to_shrink.push_back(ToShrink{s, result.failures.size() - 1, k.input, key});
       }
     } else {
       ++cell.passed;
@@ -551,12 +568,21 @@ CampaignResult run_campaign(const CampaignOptions& options) {
         }
         finding.shrink_seconds = now_seconds() - t;
       }
-      // Once more with the mesh, for the picture: only a violation has one, and only a small
-      // input's crosses the pipe.
-      if (failure.verdict.kind == Verdict::Kind::violation &&
+      // Once more in a fresh child, so that the finding's words (indices, counts) are the shrunk
+      // input's, with the mesh of a violation for the picture (a small input's: it crosses the
+      // pipe). A time-out is not run again: it would cost the whole limit.
+      if (failure.verdict.kind != Verdict::Kind::timed_out &&
           finding.input.points.size() <= 20000 && deadline - now_seconds() > 0.5) {
-        Verdict again = evaluate(subject, finding.input, options.limits, true);
-        if (again.same_failure(failure.verdict)) finding.verdict = std::move(again);
+        Verdict again = evaluate(subject, finding.input, options.limits,
+                                 failure.verdict.kind == Verdict::Kind::violation);
+        if (again.same_failure(failure.verdict)) {
+          finding.verdict = std::move(again);
+        } else if (finding.input.points.size() != job.input.points.size()) {
+          result.warnings.push_back(subject.impl->name + ": the shrunk input of " +
+                                    failure.origin.label +
+                                    " did not fail again in a fresh process; kept unshrunk");
+          finding.input = job.input;
+        }
       }
       const Verdict& v = finding.verdict;
       std::string header =
@@ -585,7 +611,14 @@ CampaignResult run_campaign(const CampaignOptions& options) {
           result.warnings.push_back(std::string("could not save a finding: ") + e.what());
         }
       }
-      result.findings.push_back(std::move(finding));
+      Seen& known = seen[job.key];
+      if (known.finding == SIZE_MAX) {
+        known.finding = result.findings.size();
+        result.findings.push_back(std::move(finding));
+      } else if (finding.input.points.size() <
+                 result.findings[known.finding].input.points.size()) {
+        result.findings[known.finding] = std::move(finding);  // a smaller input of the same failure
+      }
       report("");
     }
     to_shrink.clear();
@@ -613,6 +646,16 @@ CampaignResult run_campaign(const CampaignOptions& options) {
   for (std::size_t c = 0; c < cases.size(); ++c) {
     Case& k = cases[c];
     if (now_seconds() > deadline) {
+      for (std::size_t s = 0; s < subjects.size(); ++s) ++cell_of(s, k.origin.row).not_run;
+      result.cases_not_run += subjects.size();
+      continue;
+    }
+    // A large case is started only if it could run to its time limit and be shrunk before the
+    // deadline: otherwise a hang found in the last seconds would be reported unshrunk.
+    double reserve = (options.limits.seconds > 0 ? options.limits.seconds : 0) +
+                     (options.shrink ? options.shrink_seconds : 0);
+    std::size_t points = k.generated ? k.input.points.size() : k.origin.n;
+    if (points > kBatchPoints && deadline - now_seconds() < reserve) {
       for (std::size_t s = 0; s < subjects.size(); ++s) ++cell_of(s, k.origin.row).not_run;
       result.cases_not_run += subjects.size();
       continue;
