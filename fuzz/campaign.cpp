@@ -56,6 +56,23 @@ std::vector<Point> points_from(const Json& j) {
 
 constexpr std::size_t kViolationsKept = 8;
 
+// A detail is one line (the matrix, file headers and JUnit messages show it): Qhull's and CGAL's
+// messages span dozens of lines, so whitespace runs become one space and the text is cut.
+std::string one_line(const std::string& text, std::size_t limit = 300) {
+  std::string out;
+  for (char c : text) {
+    bool space = c == '\n' || c == '\r' || c == '\t' || c == ' ';
+    if (space) {
+      if (!out.empty() && out.back() != ' ') out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  if (out.size() > limit) out = out.substr(0, limit) + " …";
+  return out;
+}
+
 // The child's side of evaluate(): everything that can crash runs here.
 std::string evaluate_here(const Subject& subject, const Input& input, bool keep_mesh) {
   Mesh mesh = subject.impl->triangulate(input, subject.options);
@@ -118,7 +135,7 @@ Verdict verdict_from_json(const Json& j) {
                               e["vertices"].get<std::vector<uint32_t>>(), e["reason"]});
   } else if (j["kind"] == "threw") {
     v.kind = Verdict::Kind::threw;
-    v.detail = j["detail"];
+    v.detail = one_line(j["detail"]);
   } else if (j["kind"] == "out-of-memory") {
     v.kind = Verdict::Kind::out_of_memory;
     v.detail = j["detail"];
@@ -145,7 +162,7 @@ Verdict verdict_from(const ChildResult& child) {
     case ChildResult::Status::out_of_memory: v.kind = Verdict::Kind::out_of_memory; break;
   }
   if (child.status != ChildResult::Status::completed) {
-    v.detail = child.describe();
+    v.detail = one_line(child.describe());
     return v;
   }
   Verdict parsed = verdict_from_json(Json::parse(child.payload));

@@ -185,6 +185,12 @@ saved=$(ls "$tmp/found"/flip-naive-kettner-*.node 2>/dev/null | head -1)
 if [ "$status" -ne 1 ] && [ "$status" -ne 3 ]; then fail "naive run: exit $status: $(cat "$tmp/out")"
 elif [ -z "$saved" ] || ! grep -q '^FINDING 1: flip' "$tmp/out"; then fail "naive run saved nothing: $(cat "$tmp/out")"
 else pass; fi
+# --shard I/N: the shards of a campaign run every case exactly once between them.
+cases_of() { "$bin" run --impl dnc --families grid,kettner --sizes 4,16,300 --no-corpus --quiet "$@" \
+  | sed -n 's/^\([0-9]*\) cases in .*/\1/p'; }
+all=$(cases_of); one=$(cases_of --shard 1/3); two=$(cases_of --shard 2/3); three=$(cases_of --shard 3/3)
+[ -n "$all" ] && [ "$all" -gt 0 ] && [ $((one + two + three)) -eq "$all" ] && [ "$one" -lt "$all" ] \
+  && pass || fail "shards: $one + $two + $three != $all"
 # shrink: the saved finding still fails the same way and stays small; a passing input has nothing
 # to shrink (exit 0).
 if [ -n "$saved" ]; then

@@ -256,3 +256,24 @@ TEST_CASE("campaign: corpus files are read as the targets read them", "[campaign
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("campaign: the shrunk Qhull findings in corpus/findings still fail", "[campaign]") {
+  // Found by `circumspect run --impl qhull`: 4 rounded points near a circle that Qhull
+  // triangulates with a non-Delaunay edge, and 3 points a few ulps from collinear on which it
+  // throws a precision error. If Qhull ever gets them right this test says so.
+  fs::path dir = fs::path(CIRCUMSPECT_SOURCE_DIR) / "corpus" / "findings";
+  Subject qhull = make_subject("qhull", Kernel::robust);
+  Limits limits;
+  limits.seconds = 10;
+  Verdict circle = evaluate(qhull, read_input(dir / "qhull-rounded-circle-58926793.node"), limits);
+  CHECK(circle.kind == Verdict::Kind::violation);
+  CHECK(circle.property == "delaunay");
+  Verdict flat = evaluate(qhull, read_input(dir / "qhull-kettner-2438767.node"), limits);
+  CHECK(flat.kind == Verdict::Kind::threw);
+  CHECK_THAT(flat.detail, Catch::Contains("QH6154"));
+  // Ours get them right.
+  for (const char* name : {"qhull-rounded-circle-58926793.node", "qhull-kettner-2438767.node",
+                           "qhull-clusters-2956230.node"})
+    CHECK(evaluate(make_subject("dnc", Kernel::robust), read_input(dir / name), limits).kind ==
+          Verdict::Kind::pass);
+}
