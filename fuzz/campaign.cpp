@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -460,7 +461,8 @@ CampaignResult run_campaign(const CampaignOptions& options) {
   // unless its shrunk input is still above kSmall points: then up to kAttempts smaller failing
   // cases of the same kind are shrunk too, and the smallest result is the finding (a failure
   // can be 1-minimal at many points in one case and tiny in another).
-  constexpr std::size_t kSmall = 8, kAttempts = 3;
+  constexpr std::size_t kSmall = 8, kAttempts = 3, kBatch = 48;
+  constexpr double kHuntSeconds = 10;
   struct Seen {
     std::size_t attempts = 0;
     std::size_t finding = SIZE_MAX;  // index into result.findings once shrunk
@@ -544,6 +546,94 @@ CampaignResult run_campaign(const CampaignOptions& options) {
       record(sub.cases[i], sub.subject, verdict_from_json(all.at(i)));
   };
 
+  // Shrinks `input`, which failed as `failure` did; returns it unchanged (with a warning) when it
+  // does not fail again alone.
+  auto shrink_one = [&](const Subject& subject, const Input& input, const Verdict& failure,
+                        const std::string& label, std::size_t& tests) -> Input {
+    double left = deadline - now_seconds();
+    if (left <= 0.5) return input;
+    ShrinkOptions so;
+    so.max_seconds = std::min(options.shrink_seconds, left);
+    // No candidate may take longer than the time left.
+    Limits limits = options.limits;
+    if (limits.seconds <= 0 || limits.seconds > left) limits.seconds = left;
+    std::string what = "shrinking " + subject.impl->name + " " +
+                       std::string(verdict_kind_name(failure.kind)) +
+                       (failure.property.empty() ? "" : " " + failure.property);
+    so.progress = [&](const Input& now, std::size_t) {
+      report(what + " (" + std::to_string(now.points.size()) + " points)");
+    };
+    try {
+      ShrinkResult shrunk = shrink(
+          input,
+          [&](const Input& candidate) {
+            return evaluate(subject, candidate, limits).same_failure(failure);
+          },
+          so);
+      tests += shrunk.tests;
+      return std::move(shrunk.input);
+    } catch (const std::invalid_argument&) {
+      // Run alone, the case did not fail the same way (a time-out near the limit on a busy
+      // machine, say): it is kept as it was found, and the report says so.
+      tests += 1;
+      result.warnings.push_back(subject.impl->name + " on " + label + ": " +
+                                std::string(verdict_kind_name(failure.kind)) +
+                                " in the campaign, but not when run again alone");
+      return input;
+    }
+  };
+
+  // Searches the families at 4 … 24 points, with seeds the campaign does not use, for an input
+  // that fails as `failure` did; at most `seconds`. Batches of small inputs go to children as in
+  // the campaign; a batch that crashes is passed over (this is a search, not a verdict).
+  auto hunt = [&](const Subject& subject, const Verdict& failure,
+                  double seconds) -> std::optional<std::pair<std::string, Input>> {
+    const double stop = now_seconds() + seconds;
+    ChildPool hunters(jobs, options.limits);
+    std::vector<std::vector<Input>> batches;
+    std::vector<std::vector<std::string>> labels;
+    std::size_t family = 0, n = 4;
+    uint64_t seed = 1001;
+    std::optional<std::pair<std::string, Input>> found;
+    report("looking for a smaller instance for " + subject.impl->name);
+    while (!found && now_seconds() < stop) {
+      while (hunters.running() < jobs && now_seconds() < stop) {
+        std::vector<Input> inputs;
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < kBatch; ++i) {
+          const std::string& name = family_names[family];
+          inputs.push_back(find_family(name)->generate(n, seed));
+          names.push_back(name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed));
+          if (++family == family_names.size()) {
+            family = 0;
+            if (++n > 24) {
+              n = 4;
+              ++seed;
+            }
+          }
+        }
+        batches.push_back(std::move(inputs));
+        labels.push_back(std::move(names));
+        std::vector<const Input*> pointers;
+        for (const Input& in : batches.back()) pointers.push_back(&in);
+        hunters.submit(batches.size() - 1,
+                       [&subject, pointers] { return evaluate_batch_here(subject, pointers); });
+      }
+      std::size_t tag = 0;
+      ChildResult child;
+      if (!hunters.next(tag, child)) break;
+      if (child.status != ChildResult::Status::completed) continue;
+      Json all = Json::parse(child.payload);
+      for (std::size_t i = 0; i < all.size(); ++i)
+        if (verdict_from_json(all[i]).same_failure(failure)) {
+          found.emplace(labels[tag][i], batches[tag][i]);
+          break;
+        }
+      batches[tag].clear();
+    }
+    return found;
+  };
+
   auto shrink_found = [&] {
     for (ToShrink& job : to_shrink) {
       const Subject& subject = subjects[job.subject];
@@ -552,36 +642,25 @@ CampaignResult run_campaign(const CampaignOptions& options) {
       finding.failure = failure;
       finding.input = job.input;
       finding.verdict = failure.verdict;
-      double left = deadline - now_seconds();
-      if (options.shrink && left > 0.5) {
-        ShrinkOptions so;
-        so.max_seconds = std::min(options.shrink_seconds, left);
-        // No candidate may take longer than the time left.
-        Limits limits = options.limits;
-        if (limits.seconds <= 0 || limits.seconds > left) limits.seconds = left;
-        std::string what = "shrinking " + subject.impl->name + " " +
-                           std::string(verdict_kind_name(failure.verdict.kind)) +
-                           (failure.verdict.property.empty() ? "" : " " + failure.verdict.property);
-        so.progress = [&](const Input& now, std::size_t) {
-          report(what + " (" + std::to_string(now.points.size()) + " points)");
-        };
+      if (options.shrink) {
         double t = now_seconds();
-        try {
-          ShrinkResult shrunk = shrink(
-              job.input,
-              [&](const Input& candidate) {
-                return evaluate(subject, candidate, limits).same_failure(failure.verdict);
-              },
-              so);
-          finding.shrink_tests = shrunk.tests;
-          finding.input = std::move(shrunk.input);
-        } catch (const std::invalid_argument&) {
-          // Run alone, the case did not fail the same way (a time-out near the limit on a busy
-          // machine, say): it is kept as it was found, and the report says so.
-          finding.shrink_tests = 1;
-          result.warnings.push_back(subject.impl->name + " on " + failure.origin.label + ": " +
-                                    std::string(verdict_kind_name(failure.verdict.kind)) +
-                                    " in the campaign, but not when run again alone");
+        finding.input = shrink_one(subject, job.input, failure.verdict, failure.origin.label,
+                                   finding.shrink_tests);
+        // Still large: the failure may be 1-minimal here and have small instances elsewhere
+        // (dnc's walk budget, exhausted by 36 points of a corpus unit that none can lose, also
+        // runs out on 7 points of a rounded circle). Look for one, and shrink that.
+        double left = deadline - now_seconds();
+        if (finding.input.points.size() > kSmall &&
+            failure.verdict.kind != Verdict::Kind::timed_out && left > 4) {
+          if (auto found = hunt(subject, failure.verdict, std::min(kHuntSeconds, left - 2))) {
+            std::size_t tests = 0;
+            Input small = shrink_one(subject, found->second, failure.verdict, found->first, tests);
+            finding.shrink_tests += tests;
+            if (small.points.size() < finding.input.points.size()) {
+              finding.input = std::move(small);
+              finding.hunted = found->first;
+            }
+          }
         }
         finding.shrink_seconds = now_seconds() - t;
       }
@@ -606,7 +685,9 @@ CampaignResult run_campaign(const CampaignOptions& options) {
           "# circumspect run: " + subject.impl->name + " (kernel " + kernel_name(options.kernel) +
           ") " + std::string(verdict_kind_name(v.kind)) + (v.detail.empty() ? "" : ": " + v.detail) +
           "\n# from " + failure.origin.label + " (" + std::to_string(failure.points) +
-          " points), shrunk to " + std::to_string(finding.input.points.size()) + " points\n";
+          " points), shrunk to " + std::to_string(finding.input.points.size()) + " points" +
+          (finding.hunted.empty() ? "" : " (a smaller instance, " + finding.hunted + ", shrunk)") +
+          "\n";
       // Details may span lines (CGAL's and Qhull's messages do): every header line must start
       // with '#', or the file would not read back.
       for (std::size_t i = 0; i + 1 < header.size(); ++i)

@@ -125,6 +125,8 @@ struct Finding {
   std::filesystem::path saved;  // empty when not saved
   std::string node_text;     // the shrunk input as the saved file's text (header included)
   std::string snippet;       // a Catch2 test case reproducing it
+  std::string hunted;        // when the original would not shrink to a few points: the smaller
+                             // instance of the same failure that was found and shrunk instead
 };
 
 struct CampaignResult {

@@ -277,3 +277,36 @@ TEST_CASE("campaign: the shrunk Qhull findings in corpus/findings still fail", "
     CHECK(evaluate(make_subject("dnc", Kernel::robust), read_input(dir / name), limits).kind ==
           Verdict::Kind::pass);
 }
+
+TEST_CASE("campaign: a finding that stays large is looked for elsewhere, smaller", "[campaign]") {
+  // Throws on at least 12 points that include (7, 7), which the 64-point grid has: shrinking
+  // that case stops at 12 points, none of which can go. It also throws on at most 6 points
+  // with one left of the y axis, which small lattice circles have and the grid never does: the
+  // campaign must find such an instance among the families and shrink that instead.
+  Implementation picky{"picky", ImplKind::dt, "deliberately broken",
+                       [](const Input& in, const Options&) -> Mesh {
+                         bool seven = std::any_of(in.points.begin(), in.points.end(),
+                                                  [](const Point& p) { return p == Point{7, 7}; });
+                         bool left = std::any_of(in.points.begin(), in.points.end(),
+                                                 [](const Point& p) { return p.x < 0; });
+                         if ((in.points.size() >= 12 && seven) || (in.points.size() <= 6 && left))
+                           throw std::runtime_error("picky");
+                         return find_implementation("cgal")->triangulate(in, {});
+                       }};
+  CampaignOptions o;
+  o.extra = {picky};
+  o.families = {"grid", "lattice-circle"};
+  o.sizes = {64};
+  o.seconds = 120;
+  o.jobs = 2;
+  CampaignResult r = run_campaign(o);
+  INFO(matrix_text(r));
+  REQUIRE(r.findings.size() == 1);
+  const Finding& f = r.findings[0];
+  CHECK(f.failure.origin.family == "grid");
+  CHECK(f.verdict.kind == Verdict::Kind::threw);
+  CHECK_THAT(f.hunted, Catch::Contains("lattice-circle"));
+  REQUIRE(f.input.points.size() <= 6);
+  CHECK(std::any_of(f.input.points.begin(), f.input.points.end(),
+                    [](const Point& p) { return p.x < 0; }));
+}
