@@ -37,8 +37,11 @@ std::string pad(const std::string& s, std::size_t width) {
 }
 
 std::string finding_title(const Finding& f) {
-  return f.failure.impl + ": " + std::string(verdict_kind_name(f.verdict.kind)) +
-         (f.verdict.detail.empty() ? "" : " — " + f.verdict.detail);
+  std::string kind(verdict_kind_name(f.verdict.kind));
+  std::string detail = f.verdict.detail;
+  // "threw: …" and "timed out after …" already say their kind; "threw — threw: …" is noise.
+  if (detail.rfind(kind + ": ", 0) == 0) detail.erase(0, kind.size() + 2);
+  return f.failure.impl + ": " + kind + (detail.empty() ? "" : " — " + detail);
 }
 
 }  // namespace
@@ -54,7 +57,8 @@ std::string finding_svg(const Finding& f) {
   SvgOptions o;
   o.title = finding_title(f);
   o.notes.push_back("from " + f.failure.origin.label + " (" + std::to_string(f.failure.points) +
-                    " points), shrunk to " + std::to_string(f.input.points.size()));
+                    " points), shrunk to " + std::to_string(f.input.points.size()) +
+                    (f.hunted.empty() ? "" : " (a smaller instance: " + f.hunted + ")"));
   if (!f.verdict.has_mesh) o.notes.push_back("no mesh: the implementation produced none");
   return render_svg(f.input, f.verdict.has_mesh ? &f.verdict.mesh : nullptr,
                     highlights_of(f.verdict.violations), o);
@@ -99,7 +103,8 @@ std::string matrix_text(const CampaignResult& r) {
     out += "\nFINDING " + std::to_string(i + 1) + ": " + finding_title(f) + "\n";
     out += "  from " + f.failure.origin.label + " (" + std::to_string(f.failure.points) +
            " points); shrunk to " + std::to_string(f.input.points.size()) + " points in " +
-           std::to_string(f.shrink_tests) + " tests, " + seconds_text(f.shrink_seconds) + "\n";
+           std::to_string(f.shrink_tests) + " tests, " + seconds_text(f.shrink_seconds) +
+           (f.hunted.empty() ? "" : " (a smaller instance: " + f.hunted + ")") + "\n";
     if (!f.saved.empty()) out += "  saved as " + f.saved.string() + "\n";
     if (f.input.points.size() <= 64) {
       std::size_t start = 0;
@@ -142,6 +147,7 @@ std::string campaign_json(const CampaignResult& r) {
                         {"detail", f.verdict.detail},
                         {"shrunk_points", f.input.points.size()},
                         {"shrink_tests", f.shrink_tests},
+                        {"hunted", f.hunted},
                         {"saved", f.saved.string()},
                         {"input", f.node_text},
                         {"catch2", f.snippet}});

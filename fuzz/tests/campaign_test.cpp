@@ -309,4 +309,7 @@ TEST_CASE("campaign: a finding that stays large is looked for elsewhere, smaller
   REQUIRE(f.input.points.size() <= 6);
   CHECK(std::any_of(f.input.points.begin(), f.input.points.end(),
                     [](const Point& p) { return p.x < 0; }));
+  CHECK_THAT(campaign_json(r), Catch::Contains("\"hunted\": \"lattice-circle"));
+  CHECK_THAT(matrix_text(r), Catch::Contains("FINDING 1: picky: threw — picky"));
+  CHECK_THAT(matrix_text(r), Catch::Contains("(a smaller instance: lattice-circle"));
 }
