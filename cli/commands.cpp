@@ -362,18 +362,14 @@ int run_shrink(const ShrinkArgs& args) {
   }
   if (::isatty(2)) std::fprintf(stderr, "\r\033[K");
   fuzz::Verdict final_verdict = fuzz::evaluate(subject, shrunk.input, limits);
-  fuzz::Verdict v = final_verdict.same_failure(original) ? final_verdict : original;
-  for (char& c : v.detail)
-    if (c == '\n' || c == '\r') c = ' ';  // the header must stay one '#' line
-  bool pslg = !shrunk.input.segments.empty() || !shrunk.input.holes.empty();
-  std::string text = "# circumspect shrink: " + subject.impl->name + " " +
-                     std::string(fuzz::verdict_kind_name(v.kind)) +
-                     (v.detail.empty() ? "" : ": " + v.detail) + "\n# from " + args.input + " (" +
-                     std::to_string(input.points.size()) + " points), shrunk to " +
-                     std::to_string(shrunk.input.points.size()) + " points in " +
-                     std::to_string(shrunk.tests) + " tests" +
-                     (shrunk.budget_out ? " (budget reached)" : "") + "\n" +
-                     (pslg ? poly_text(shrunk.input) : node_text(shrunk.input.points));
+  const fuzz::Verdict& v = final_verdict.same_failure(original) ? final_verdict : original;
+  std::string text = fuzz::input_file_text(
+      {"circumspect shrink: " + subject.impl->name + " " +
+           std::string(fuzz::verdict_kind_name(v.kind)) + (v.detail.empty() ? "" : ": " + v.detail),
+       "from " + args.input + " (" + std::to_string(input.points.size()) + " points), shrunk to " +
+           std::to_string(shrunk.input.points.size()) + " points in " +
+           std::to_string(shrunk.tests) + " tests" + (shrunk.budget_out ? " (budget reached)" : "")},
+      shrunk.input);
   try {
     if (!args.output.empty()) write_text(args.output, text);
   } catch (const std::exception& e) {
@@ -469,10 +465,9 @@ int run_corpus_readable(const CorpusArgs& args) {
                                    "libFuzzer unit " + unit.filename().string(), args.max_points);
       }
       // Named by content, so converting a corpus twice gives the same files.
-      uint64_t h = 0xcbf29ce484222325ull;
-      for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
       char name[40];
-      std::snprintf(name, sizeof name, "fuzz-%016llx.node", static_cast<unsigned long long>(h));
+      std::snprintf(name, sizeof name, "fuzz-%016llx.node",
+                    static_cast<unsigned long long>(fuzz::content_hash(text)));
       fuzz::save_atomically(args.output, name, text);
       ++written;
     }

@@ -4,11 +4,17 @@
 // fields that apply to it and ignores the rest.
 
 #include <cstddef>
+#include <string_view>
 
 namespace circumspect {
 
 // Which predicates/ kernel an implementation computes with (peers have their own and ignore it).
 enum class Kernel { naive, robust, exact };
+
+// "naive", "robust", "exact": as `--kernel` spells them.
+constexpr std::string_view kernel_name(Kernel kernel) {
+  return kernel == Kernel::naive ? "naive" : kernel == Kernel::exact ? "exact" : "robust";
+}
 
 struct Options {
   Kernel kernel = Kernel::robust;

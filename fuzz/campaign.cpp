@@ -212,11 +212,6 @@ const std::vector<std::size_t> kDefaultSizes = {3,  4,  5,   6,   8,    12,    1
 
 unsigned seeds_for(std::size_t n) { return n <= 64 ? 4 : n <= 1000 ? 2 : 1; }
 
-uint64_t fnv1a(const std::string& text) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
 
 std::string file_safe(std::string s) {
   for (char& c : s)
@@ -224,14 +219,6 @@ std::string file_safe(std::string s) {
   return s;
 }
 
-std::string kernel_name(Kernel k) {
-  switch (k) {
-    case Kernel::naive: return "naive";
-    case Kernel::robust: return "robust";
-    case Kernel::exact: return "exact";
-  }
-  return "?";
-}
 
 // A case to run: its origin and, once generated, its input.
 struct Case {
@@ -242,6 +229,26 @@ struct Case {
 };
 
 }  // namespace
+
+std::string input_file_text(const std::vector<std::string>& header, const Input& input) {
+  std::string out;
+  for (const std::string& line : header) {
+    out += "# ";
+    for (char c : line) out += (c == '\n' || c == '\r') ? ' ' : c;
+    out += '\n';
+  }
+  return out + (input_file_extension(input) == ".poly" ? poly_text(input) : node_text(input.points));
+}
+
+std::string_view input_file_extension(const Input& input) {
+  return input.segments.empty() && input.holes.empty() ? ".node" : ".poly";
+}
+
+uint64_t content_hash(std::string_view text) {
+  uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a, 64 bits
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
 
 std::string_view verdict_kind_name(Verdict::Kind kind) {
   switch (kind) {
@@ -681,28 +688,23 @@ CampaignResult run_campaign(const CampaignOptions& options) {
         }
       }
       const Verdict& v = finding.verdict;
-      std::string header =
-          "# circumspect run: " + subject.impl->name + " (kernel " + kernel_name(options.kernel) +
-          ") " + std::string(verdict_kind_name(v.kind)) + (v.detail.empty() ? "" : ": " + v.detail) +
-          "\n# from " + failure.origin.label + " (" + std::to_string(failure.points) +
-          " points), shrunk to " + std::to_string(finding.input.points.size()) + " points" +
-          (finding.hunted.empty() ? "" : " (a smaller instance, " + finding.hunted + ", shrunk)") +
-          "\n";
-      // Details may span lines (CGAL's and Qhull's messages do): every header line must start
-      // with '#', or the file would not read back.
-      for (std::size_t i = 0; i + 1 < header.size(); ++i)
-        if (header[i] == '\r' || (header[i] == '\n' && header[i + 1] != '#')) header[i] = ' ';
-      bool pslg = !finding.input.segments.empty() || !finding.input.holes.empty();
-      finding.node_text = header + (pslg ? poly_text(finding.input) : node_text(finding.input.points));
+      finding.node_text = input_file_text(
+          {"circumspect run: " + subject.impl->name + " (kernel " +
+               std::string(kernel_name(options.kernel)) + ") " +
+               std::string(verdict_kind_name(v.kind)) + (v.detail.empty() ? "" : ": " + v.detail),
+           "from " + failure.origin.label + " (" + std::to_string(failure.points) +
+               " points), shrunk to " + std::to_string(finding.input.points.size()) + " points" +
+               (finding.hunted.empty() ? "" : " (a smaller instance, " + finding.hunted + ", shrunk)")},
+          finding.input);
       finding.snippet = catch2_snippet(finding.input, subject.impl->name,
                                        properties::expectation_name(subject.expect.kind), v.detail,
                                        options.kernel);
       if (!options.save_dir.empty()) {
         std::string name = file_safe(subject.impl->name) +
-                           (options.kernel == Kernel::robust ? "" : "-" + kernel_name(options.kernel)) +
+                           (options.kernel == Kernel::robust ? "" : "-" + std::string(kernel_name(options.kernel))) +
                            "-" + file_safe(failure.origin.row) + "-" +
-                           std::to_string(fnv1a(finding.node_text) % 100000000) +
-                           (pslg ? ".poly" : ".node");
+                           std::to_string(content_hash(finding.node_text) % 100000000) +
+                           std::string(input_file_extension(finding.input));
         try {
           finding.saved = save_atomically(options.save_dir, name, finding.node_text);
         } catch (const std::exception& e) {

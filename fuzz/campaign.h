@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/options.h"
@@ -149,6 +150,17 @@ struct CampaignResult {
 
 // std::invalid_argument for an unknown implementation or family, or a bad shard.
 CampaignResult run_campaign(const CampaignOptions& options);
+
+// A failing input as the file that hands it back: every header line as a '#' comment (a line
+// break inside one becomes a space: CGAL's and Qhull's messages span lines, and a line without
+// '#' would not read back), then the points as a .node, or the PSLG as a .poly when it has
+// segments or holes; input_file_extension says which.
+std::string input_file_text(const std::vector<std::string>& header, const Input& input);
+std::string_view input_file_extension(const Input& input);
+
+// A 64-bit hash of a file's text (FNV-1a): findings and readable units are named by their
+// content, so saving the same one twice names the same file.
+uint64_t content_hash(std::string_view text);
 
 // Saves text as DIR/NAME atomically: written to a temporary file in DIR, then linked to its
 // name, which never replaces an existing file (an existing file with the same name is the same

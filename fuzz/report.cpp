@@ -11,9 +11,6 @@ namespace circumspect::fuzz {
 
 namespace {
 
-std::string kernel_text(Kernel k) {
-  return k == Kernel::naive ? "naive" : k == Kernel::exact ? "exact" : "robust";
-}
 
 std::string seconds_text(double s) {
   char buf[32];
@@ -91,7 +88,7 @@ std::string matrix_text(const CampaignResult& r) {
   char line[256];
   std::snprintf(line, sizeof line,
                 "%zu cases in %s (%u jobs, kernel %s%s): %zu failed, %zu not run\n",
-                r.cases_run, seconds_text(r.seconds).c_str(), r.jobs, kernel_text(r.kernel).c_str(),
+                r.cases_run, seconds_text(r.seconds).c_str(), r.jobs, std::string(kernel_name(r.kernel)).c_str(),
                 r.shards > 1 ? (", shard " + std::to_string(r.shard + 1) + "/" +
                                 std::to_string(r.shards)).c_str()
                              : "",
@@ -153,7 +150,7 @@ std::string campaign_json(const CampaignResult& r) {
                         {"catch2", f.snippet}});
   Json doc = {{"clean", r.clean()},
               {"exit_status", r.exit_status()},
-              {"kernel", kernel_text(r.kernel)},
+              {"kernel", kernel_name(r.kernel)},
               {"impls", r.impls},
               {"rows", r.rows},
               {"seconds", r.seconds},
@@ -245,7 +242,7 @@ void write_html_report(const CampaignResult& r, const std::filesystem::path& dir
   char line[256];
   std::snprintf(line, sizeof line,
                 "<p>%zu cases in %.1f s, kernel %s, %u jobs: %zu failed, %zu not run.</p>\n",
-                r.cases_run, r.seconds, kernel_text(r.kernel).c_str(), r.jobs, r.failures.size(),
+                r.cases_run, r.seconds, std::string(kernel_name(r.kernel)).c_str(), r.jobs, r.failures.size(),
                 r.cases_not_run);
   html += line;
   html += "<table><tr><th>family</th>";
@@ -266,7 +263,7 @@ void write_html_report(const CampaignResult& r, const std::filesystem::path& dir
     const Finding& f = r.findings[i];
     std::string base = "finding-" + std::to_string(i + 1);
     write(dir / (base + ".svg"), finding_svg(f));
-    const std::string ext = f.input.segments.empty() && f.input.holes.empty() ? ".node" : ".poly";
+    const std::string ext(input_file_extension(f.input));
     write(dir / (base + ext), f.node_text);
     html += "<h2 id=\"" + base + "\">" + std::to_string(i + 1) + ". " + xml_escape(finding_title(f)) +
             "</h2>\n<p>From " + xml_escape(f.failure.origin.label) + " (" +
