@@ -10,6 +10,7 @@ circumspect_add_library(predicates SOURCES
   adaptive.cpp
   expansion.cpp
   bigint.cpp
+  construct.cpp
   DEPS circumspect::core)
 target_link_libraries(circumspect_predicates PRIVATE PkgConfig::GMP)
 circumspect_strict_fp(circumspect_predicates)

@@ -13,6 +13,15 @@
 //                              orientation of the points lifted to the paraboloid. It equals
 //                              incircle(a, b, c, d) as a polynomial; the lift triangulator asks it.
 //
+// One construction, for the constrained triangulator's crossing segments (DESIGN.md: constructed
+// points are the only inexact step):
+//   intersection(a, b, c, d)   the point where the lines ab and cd meet. Robust and Exact round
+//                              the exact point to the nearest double in each coordinate (ties to
+//                              even), so it lies in the bounding box of both segments when they
+//                              cross; Naive evaluates the textbook formula in doubles. The lines
+//                              must not be parallel (orient2d(c,d,a) != orient2d(c,d,b) exactly);
+//                              std::domain_error otherwise.
+//
 // Results are -1, 0, +1. Laws every kernel but Naive obeys exactly (tested in tests/):
 //   orient2d(a,b,c) = orient2d(b,c,a) = -orient2d(b,a,c)
 //   incircle(a,b,c,d) = -incircle(b,a,c,d) = incircle(b,c,a,d) = -incircle(a,b,d,c)
@@ -40,6 +49,7 @@ struct Naive {
   static int orient2d(const Point& a, const Point& b, const Point& c);
   static int incircle(const Point& a, const Point& b, const Point& c, const Point& d);
   static int orient3d_lifted(const Point& a, const Point& b, const Point& c, const Point& d);
+  static Point intersection(const Point& a, const Point& b, const Point& c, const Point& d);
 };
 
 struct Robust {
@@ -47,6 +57,7 @@ struct Robust {
   static int orient2d(const Point& a, const Point& b, const Point& c);
   static int incircle(const Point& a, const Point& b, const Point& c, const Point& d);
   static int orient3d_lifted(const Point& a, const Point& b, const Point& c, const Point& d);
+  static Point intersection(const Point& a, const Point& b, const Point& c, const Point& d);
 };
 
 struct Exact {
@@ -54,6 +65,7 @@ struct Exact {
   static int orient2d(const Point& a, const Point& b, const Point& c);
   static int incircle(const Point& a, const Point& b, const Point& c, const Point& d);
   static int orient3d_lifted(const Point& a, const Point& b, const Point& c, const Point& d);
+  static Point intersection(const Point& a, const Point& b, const Point& c, const Point& d);
 };
 
 // Naive's answers with a certificate: `certified` is true when the double evaluation's sign is

@@ -49,6 +49,9 @@ int incircle_expansion(const Point& a, const Point& b, const Point& c, const Poi
 // Stage 3. Any finite coordinates.
 int orient2d_bigint(const Point& a, const Point& b, const Point& c);
 int incircle_bigint(const Point& a, const Point& b, const Point& c, const Point& d);
+// The meeting point of lines ab and cd, each coordinate the exact rational rounded to the nearest
+// double (ties to even); std::domain_error when the lines are parallel.
+Point intersection_bigint(const Point& a, const Point& b, const Point& c, const Point& d);
 
 // Stages 2-3 behind the window test and scaling; counts the deciding tier in tier_counters.
 int exact_orient2d(const Point& a, const Point& b, const Point& c);
