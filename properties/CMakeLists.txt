@@ -1,7 +1,9 @@
 circumspect_add_library(properties SOURCES
   boundary.cpp
   check.cpp
+  constrained_global.cpp
   constraints.cpp
+  crossings.cpp
   context.cpp
   delaunay.cpp
   domain.cpp
@@ -11,6 +13,8 @@ circumspect_add_library(properties SOURCES
   local_mesh.cpp
   quality.cpp
   same_subdivision.cpp
+  mesh_grid.cpp
+  segment_index.cpp
   topology.cpp
   valid.cpp
   valid_structure.cpp

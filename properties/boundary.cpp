@@ -9,8 +9,10 @@
 namespace circumspect::properties::detail {
 
 std::vector<Cycle> trace_cycles(const Topology& topo) {
-  // first_out(v) is v's boundary half-edge when it has one; at level manifold it has one at
-  // most, so each boundary vertex starts or continues exactly one walk.
+  // first_out(c) is copy c's boundary half-edge when it has one; at level manifold (split
+  // vertices included: each copy has a single fan) it has one at most, so each boundary copy
+  // starts or continues exactly one walk. A cycle continues at the copy its last edge ends at,
+  // which is the fan that edge's triangle belongs to.
   const std::size_t V = topo.vertex_count();
   std::vector<uint8_t> done(V, 0);
   std::vector<Cycle> cycles;
@@ -20,12 +22,20 @@ std::vector<Cycle> trace_cycles(const Topology& topo) {
     Cycle c;
     // The bound on the walk only guards against a broken premise.
     for (uint32_t h = start; c.halfedges.size() <= topo.halfedge_count();) {
-      done[topo.origin(h)] = 1;
+      done[topo.corner(h)] = 1;
       c.vertices.push_back(topo.origin(h));
       c.halfedges.push_back(h);
-      h = topo.first_out(topo.dest(h));
-      if (h == start || h == kNone || !topo.is_boundary(h) || done[topo.origin(h)]) break;
+      h = topo.first_out(topo.corner_dest(h));
+      if (h == start || h == kNone || !topo.is_boundary(h) || done[topo.corner(h)]) break;
     }
+    // Start at a vertex that is not split, when there is one (context.h).
+    std::size_t first = 0;
+    while (first < c.vertices.size() && topo.is_split(c.vertices[first])) ++first;
+    if (first < c.vertices.size()) {
+      std::rotate(c.vertices.begin(), c.vertices.begin() + first, c.vertices.end());
+      std::rotate(c.halfedges.begin(), c.halfedges.begin() + first, c.halfedges.end());
+    }
+    c.apex = topo.apex(c.halfedges[0]);
     cycles.push_back(std::move(c));
   }
   return cycles;
@@ -88,6 +98,16 @@ bool touch(std::span<const Point> pts, const std::vector<Cycle>& cycles, const C
   if (consecutive(cycles, e, f)) {
     if (q == r) return folds(pts[p], pts[q], pts[s]);
     return folds(pts[r], pts[s], pts[q]);  // s == p
+  }
+  // Non-consecutive edges with a common end: only at a split vertex (fans of kept regions
+  // touching there; every other vertex is on one cycle once). They meet beyond it exactly when
+  // they run along one ray from it. Both ends common would be two edges on one segment.
+  const bool pr = p == r, ps = p == s, qr = q == r, qs = q == s;
+  if (pr + ps + qr + qs > 1) return true;
+  if (pr + ps + qr + qs == 1) {
+    const uint32_t o = pr || ps ? p : q, x = pr || ps ? q : p, y = pr || qr ? s : r;
+    return oracle::orient2d(pts[o], pts[x], pts[y]) == 0 &&
+           oracle::dot_sign(pts[o], pts[x], pts[o], pts[y]) > 0;
   }
   return oracle::segments_intersect(pts[p], pts[q], pts[r], pts[s]);
 }
@@ -156,13 +176,43 @@ int winding(std::span<const Point> polygon, const Point& p, bool& on_polygon) {
       polygon.size(), [&](std::size_t i) -> const Point& { return polygon[i]; }, p, on_polygon);
 }
 
+int winding_beside(std::span<const Point> pts, const Cycle& cycle, const Cycle& beside) {
+  const Point& v = pts[beside.vertices[0]];
+  const Point& u = pts[beside.vertices[1 % beside.vertices.size()]];
+  const Point& w = pts[beside.apex];
+  // p = v + ε(u − v) + ε²(w − v): orient2d(a, b, ·) is affine, so orient2d(a, b, p) =
+  // o(v) + ε(o(u) − o(v)) + ε²(o(w) − o(v)), whose sign for small ε is that of the first nonzero
+  // of o(v), o(u), o(w); never all zero, as v, u, w are not collinear. Likewise p.y − a.y.
+  auto cmp = [](double x, double y) { return x < y ? -1 : x > y ? 1 : 0; };
+  auto above = [&](const Point& a) {  // sign of p.y − a.y
+    if (int c = cmp(v.y, a.y)) return c;
+    if (int c = cmp(u.y, v.y)) return c;
+    return cmp(w.y, v.y);
+  };
+  auto side = [&](const Point& a, const Point& b) {  // sign of orient2d(a, b, p)
+    if (int o = oracle::orient2d(a, b, v)) return o;
+    if (int o = oracle::orient2d(a, b, u)) return o;
+    return oracle::orient2d(a, b, w);
+  };
+  const auto& c = cycle.vertices;
+  int wn = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Point& a = pts[c[i]];
+    const Point& b = pts[c[(i + 1) % c.size()]];
+    // The crossing rule of winding_of; p is on no edge and at no vertex's height.
+    if (above(a) > 0) {
+      if (above(b) < 0 && side(a, b) > 0) ++wn;
+    } else if (above(b) > 0 && side(a, b) < 0) {
+      --wn;
+    }
+  }
+  return wn;
+}
+
 int simple_orientation(std::span<const Point> pts, const Cycle& cycle) {
-  const auto& v = cycle.vertices;
-  std::size_t m = 0;
-  for (std::size_t i = 1; i < v.size(); ++i)
-    if (lex_less(pts[v[i]], pts[v[m]])) m = i;
-  std::size_t k = v.size();
-  return oracle::orient2d(pts[v[(m + k - 1) % k]], pts[v[m]], pts[v[(m + 1) % k]]);
+  // Just left of a counter-clockwise simple cycle is inside it (winding 1), just left of a
+  // clockwise one outside (0). Exact at every vertex, split ones included.
+  return winding_beside(pts, cycle, cycle) == 1 ? 1 : -1;
 }
 
 }  // namespace circumspect::properties::detail

@@ -14,8 +14,9 @@
 
 namespace circumspect::properties::detail {
 
-// Requires level manifold (each boundary vertex has exactly one boundary half-edge leaving it
-// and one entering it), so the boundary half-edges split into vertex-disjoint cycles.
+// Requires level manifold (each boundary copy of a vertex has exactly one boundary half-edge
+// leaving it and one entering it), so the boundary half-edges split into cycles that are
+// disjoint but at split vertices (one visit per copy; context.h).
 std::vector<Cycle> trace_cycles(const Topology& topology);
 
 struct CycleDefect {
@@ -35,8 +36,8 @@ struct CycleEdge {
   std::size_t cycle, index;
 };
 // The first two edges, over all cycles, that share a point other than the common vertex of two
-// consecutive edges of one cycle. None ⇔ every cycle is a simple closed curve and the cycles are
-// pairwise disjoint. Edges are paired by overlapping bounding boxes (sweep in x): near linear
+// consecutive edges of one cycle or a split vertex both end at. None ⇔ every cycle is a simple
+// closed curve and the cycles are pairwise disjoint, but for touching at split vertices. Edges are paired by overlapping bounding boxes (sweep in x): near linear
 // for ordinary boundaries, quadratic when many boundary edges overlap in x.
 std::optional<std::pair<CycleEdge, CycleEdge>> first_contact(std::span<const Point> pts,
                                                              const std::vector<Cycle>& cycles);
@@ -48,9 +49,14 @@ int winding(std::span<const Point> pts, const Cycle& cycle, const Point& p, bool
 // The same for a polygon given by its points.
 int winding(std::span<const Point> polygon, const Point& p, bool& on_polygon);
 
-// Orientation of a simple cycle: the turn at its lexicographically least vertex (nonzero for a
-// simple polygon: both neighbours lie in the open half-plane right of it or straight above, so
-// a straight turn would fold the polygon back on itself). +1 CCW, −1 CW.
+// Winding number of `cycle` around a point just left of edge 0 of `beside`, next to its first
+// vertex: v + ε(u − v) + ε²(w − v), v → u that edge and w = beside.apex, as ε → 0. The point lies
+// inside the triangle on that edge and on no line through two vertices, so the winding number is
+// always defined; decided exactly (lexicographic signs of orient2d and of y differences).
+int winding_beside(std::span<const Point> pts, const Cycle& cycle, const Cycle& beside);
+
+// Orientation of a simple cycle (simple after its split vertices are pulled into their fans,
+// valid.cpp): +1 counter-clockwise, −1 clockwise; winding_beside of the cycle itself.
 int simple_orientation(std::span<const Point> pts, const Cycle& cycle);
 
 }  // namespace circumspect::properties::detail

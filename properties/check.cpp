@@ -45,6 +45,24 @@ void run(Report& report, Context& ctx, const std::string& name, Level needed, F&
   report.checked.push_back(name);
 }
 
+// check.h: small meshes get the brute-force witness of constrained-delaunay too.
+void run_global_witness(Context& ctx, detail::Violations& out) {
+  const uint64_t pairs = uint64_t(ctx.mesh.vertices.size()) * ctx.mesh.triangles.size();
+  const std::string size = "V·T = " + std::to_string(pairs);
+  if (pairs > kGlobalWitnessPairs) {
+    ctx.notes.push_back("constrained-delaunay: local test only (" + size +
+                        " > 2·10^5, too large for the global witness)");
+  } else if (ctx.level < Level::embedded) {
+    ctx.notes.push_back(
+        "constrained-delaunay: local test only (the triangles overlap, see valid; the global "
+        "witness needs an embedding)");
+  } else {
+    detail::check_constrained_global(ctx, out);
+    ctx.notes.push_back("constrained-delaunay: local test and global witness (" + size +
+                        " <= 2·10^5): no visible vertex may be strictly inside a circumcircle");
+  }
+}
+
 }  // namespace
 
 Report check(const Input& input, const Mesh& mesh, const Expect& expect) {
@@ -75,13 +93,16 @@ Report check(const Input& input, const Mesh& mesh, const Expect& expect) {
   if (plan.delaunay)
     run(report, ctx, "delaunay", Level::manifold, [&] { detail::check_delaunay(ctx, out, false); });
   if (plan.constrained_delaunay)
-    run(report, ctx, "constrained-delaunay", Level::manifold,
-        [&] { detail::check_delaunay(ctx, out, true); });
+    run(report, ctx, "constrained-delaunay", Level::manifold, [&] {
+      detail::check_delaunay(ctx, out, true);
+      run_global_witness(ctx, out);
+    });
   if (expect.min_angle_deg != 0)
     run(report, ctx, "min-angle", Level::indexed, [&] { detail::check_min_angle(ctx, out); });
   if (expect.max_area != 0)
     run(report, ctx, "max-area", Level::indexed, [&] { detail::check_max_area(ctx, out); });
   report.violations = out.take();
+  report.notes = std::move(ctx.notes);
   return report;
 }
 

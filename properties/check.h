@@ -42,7 +42,9 @@ struct Violation {
 };
 
 // dt          Delaunay triangulation of the points (segments and holes are ignored).
-// cdt         constrained Delaunay triangulation of the PSLG, no Steiner points.
+// cdt         constrained Delaunay triangulation of the PSLG; Steiner points only where two
+//             input segments cross: within tolerance T of two input segments not on one line
+//             (T below), used by a triangle (or inside a hole, as an input point may be).
 // conforming  every segment present as a chain of subsegments, Steiner points allowed, every
 //             edge (constraint edges included) locally Delaunay.
 // quality     conforming in shape, constrained Delaunay, plus min-angle/max-area bounds.
@@ -69,6 +71,10 @@ struct Report {
   std::vector<std::string> checked;  // properties that ran, in order
   std::vector<std::string> skipped;  // "PROPERTY: why it did not run"
   std::vector<Violation> violations;
+  // "PROPERTY: how a verdict was reached", for the CLI to print: which vertices the tolerance
+  // admitted and on which segments (vertices, constraints), and whether constrained-delaunay
+  // also ran its global witness. Informational: a note is never a violation.
+  std::vector<std::string> notes;
   bool ok() const { return violations.empty(); }
 };
 
@@ -78,6 +84,24 @@ struct Report {
 //   conforming valid, vertices, euler, constraints, domain, delaunay
 //   quality    valid, vertices, euler, constraints, domain, constrained-delaunay
 // and min-angle / max-area whenever their bound is given (nonzero), whatever the kind.
+// constrained-delaunay (cdt, quality) is the local test (every edge off the constraint chains
+// locally Delaunay) and, when V·T <= kGlobalWitnessPairs (V mesh vertices, T triangles) and the
+// mesh is an embedding, also constrained_delaunay_global below; a note says which ran.
+//
+// THE TOLERANCE. Steiner points at crossings are constructed (the intersection rounded to
+// doubles), so the checks that involve them allow one stated tolerance, defined once in
+// oracle/exact_extra.h (within_tolerance, kToleranceText): p is within tolerance of the closed
+// segment [a, b] when its distance to it is at most T = 2^-40·M + 2^-1060, M the largest
+// |coordinate| among a, b and p (about 4000 ulps of M: rounding and a few levels of bending;
+// the absolute term covers subnormals), decided exactly. It is used by
+//   vertices     (cdt) a Steiner point must be within T of two input segments not on one line;
+//   constraints  a segment whose exact chain is missing may be a chain of mesh edges moving
+//                strictly toward its end through vertices within T of it, one of them a Steiner
+//                point (a piece bent at a crossing may also pass input vertices within T);
+//   domain, constrained-delaunay  through those chains (the edges on input segments);
+//   same-subdivision  Steiner points of the two meshes within T of each other are one point.
+// Every other decision is exact with no tolerance. Only Steiner vertices are tested against the
+// tolerance, and only against segments whose bounding box (widened) holds them.
 // Each property reports at most 100 violations, then one summary violation counting the rest.
 // std::invalid_argument for a bound out of range (min-angle outside (0, 180), max-area < 0).
 Report check(const Input& input, const Mesh& mesh, const Expect& expect);
@@ -89,13 +113,41 @@ Report check(const Input& input, const Mesh& mesh, const Expect& expect);
 std::vector<Violation> delaunay_global(const Input& input, const Mesh& mesh,
                                        unsigned index_base = 0);
 
+inline constexpr uint64_t kGlobalWitnessPairs = 200000;
+
+// Brute-force witness of constrained-delaunay, O(triangles × vertices × nearby constraint
+// edges): for every triangle, no input point or mesh vertex strictly inside its circumcircle
+// may be visible from its interior, visibility being blocked by the constraint chains (the
+// mesh's edges on input segments, traced as `constraints` traces them, tolerance included).
+// Exact; the argument that the sector test decides visibility is in constrained_global.cpp. It
+// derives the mesh's adjacency itself (valid's layers) and needs an embedding: otherwise it
+// returns one violation saying so. Property name "constrained-delaunay"; `index_base` as
+// Expect's.
+std::vector<Violation> constrained_delaunay_global(const Input& input, const Mesh& mesh,
+                                                   unsigned index_base = 0);
+
 // Whether two meshes of one input have the same Delaunay subdivision: in each, triangles are
 // merged across every edge whose four points are exactly cocircular; the resulting regions
 // (compared by their boundary edges, by coordinates) must be equal. Reports the first region
 // that differs, with its vertices. Property name "same-subdivision". `index_base` as Expect's
 // (for the vertex the reason names).
+// Steiner points: two meshes may place a crossing's Steiner point a few ulps apart. Before the
+// comparison each Steiner vertex of b (index >= input.points.size()) within tolerance T (above:
+// |p - q| <= T, M over both points; exact) of a Steiner vertex of a takes that vertex's
+// coordinates (the nearest, exactly, if several; the lowest index among equally near ones); one
+// with none keeps its own, and the region it bounds then differs.
 std::vector<Violation> same_subdivision(const Input& input, const Mesh& a, const Mesh& b,
                                         unsigned index_base = 0);
+
+// Whether two input segments cross: their interiors meet in exactly one point (exact).
+// Segments that touch, overlap collinearly or pass through a vertex do not cross.
+bool segments_cross(const Input& input);
+// Whether some crossing's point is not a pair of doubles (exact). A triangulator must then
+// construct a rounded point or snap to a vertex, by a rounding policy of its own that no CDT
+// definition fixes, and two correct meshes may differ near the crossing: the campaign and the
+// tests compare subdivisions only for inputs without such crossings (a crossing at a
+// representable point, such as two lattice segments, is exact and compared).
+bool crossing_rounded(const Input& input);
 
 // "dt" | "cdt" | "conforming" | "quality"; std::invalid_argument otherwise.
 Expectation parse_expectation(std::string_view text);

@@ -18,6 +18,8 @@ void check_hull(Context& ctx, Violations& out);                               //
 void check_delaunay(Context& ctx, Violations& out, bool exempt_constraints);  // delaunay.cpp
 void check_constraints(Context& ctx, Violations& out);                        // constraints.cpp
 void check_domain(Context& ctx, Violations& out);                             // domain.cpp
+// constrained_global.cpp: the brute-force witness of constrained-delaunay; level embedded.
+void check_constrained_global(Context& ctx, Violations& out);
 void check_min_angle(Context& ctx, Violations& out);                          // quality.cpp
 void check_max_area(Context& ctx, Violations& out);                           // quality.cpp
 

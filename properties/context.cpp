@@ -16,6 +16,7 @@ Context::Context(const Input& in, const Mesh& m, const Expect& e)
       expect(e),
       pslg(e.kind != Expectation::dt),
       steiner_allowed(e.kind == Expectation::conforming || e.kind == Expectation::quality),
+      steiner_at_crossings(e.kind == Expectation::cdt),
       points(analyze_points(in.points)) {}
 
 std::vector<uint32_t> Context::vids(std::vector<uint32_t> vs) const {

@@ -4,7 +4,10 @@
 // checker reads them and must look at `level` first.
 //
 // Numbering: from level indexed on, checkers work in the local numbering of local_mesh.h
-// (vertices and triangles renumbered for locality). Topology, cycles and constraint chains are
+// (vertices and triangles renumbered for locality). For a PSLG whose kept regions touch at a
+// vertex, from level manifold on the local triangles name one copy of that vertex per fan
+// (LocalMesh::primary; the copies have the vertex's point and original number), while the
+// topology's origin/dest/apex, the cycles and the constraint chains name the primary vertex. Topology, cycles and constraint chains are
 // in local numbers; violations must name original ones: vids()/tids() map lists, vname(),
 // tname() and ename() format them for reasons. Original-numbered data: mesh, used, at().
 // Reasons show every vertex, triangle, input point, segment and hole index in the user's
@@ -33,10 +36,14 @@ enum class Level {
 };
 
 // One closed boundary curve: edge i runs vertices[i] → vertices[i+1 mod k] and is the
-// half-edge halfedges[i], whose triangle lies on its left.
+// half-edge halfedges[i], whose triangle lies on its left; apex is that triangle's third vertex
+// for edge 0. Vertices are primary numbers (local_mesh.h): where kept regions touch at a vertex
+// (a split vertex) several cycles pass through it, one per fan, or one cycle more than once;
+// vertices[0] is a vertex that is not split whenever the cycle has one.
 struct Cycle {
   std::vector<uint32_t> vertices;
   std::vector<uint32_t> halfedges;
+  uint32_t apex = 0;
 };
 
 inline uint64_t edge_key(uint32_t u, uint32_t v) {
@@ -46,6 +53,10 @@ inline uint64_t edge_key(uint32_t u, uint32_t v) {
 // The input segments as chains of mesh edges (constraints.cpp), derived once at level manifold.
 struct ConstraintChains {
   std::vector<uint64_t> edges;  // sorted edge_keys of every mesh edge on a found chain
+  // Chains that needed the tolerance (constraints.h): their segments (original numbers, sorted)
+  // and the chain vertices that lie only within tolerance of their segment (local, sorted).
+  std::vector<uint32_t> tolerance_segments;
+  std::vector<uint32_t> tolerance_vertices;
   bool contains(uint32_t u, uint32_t v) const;
 };
 
@@ -56,7 +67,8 @@ struct Context {
   const Mesh& mesh;
   Expect expect;
   bool pslg;  // segments and holes count (every expectation but dt)
-  bool steiner_allowed;
+  bool steiner_allowed;      // conforming, quality: Steiner points anywhere (used, distinct)
+  bool steiner_at_crossings;  // cdt: Steiner points only at crossings of input segments
   InputPoints points;
 
   Level level = Level::broken;
@@ -86,6 +98,7 @@ struct Context {
   std::string sorted_ename(uint32_t u, uint32_t v) const;  // "edge (3, 17)"
   const std::vector<uint32_t>& hull();     // exact convex hull of the input (input_points.h)
   std::optional<ConstraintChains> chains;  // filled by constraint_chains() (constraints.h)
+  std::vector<std::string> notes;          // for Report::notes: how verdicts were reached
 
  private:
   std::optional<std::vector<uint32_t>> hull_;

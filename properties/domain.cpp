@@ -5,7 +5,10 @@
 // default, and the CGAL peer's). "Carving" below means that exterior is removed.
 //
 // valid (step 4b) has shown the covered region is bounded by disjoint simple cycles. Checked:
-//  (1) every boundary edge lies on an input segment, or on the hull boundary when not carving
+//  (1) every boundary edge lies on an input segment — is an edge of a constraint chain
+//      (constraints.h: exact, or through Steiner points within the stated tolerance where a
+//      crossing split the segment; the one test for "on a segment", shared with the flood) —
+//      or on the hull boundary when not carving
 //      (so nothing sticks out of the hull and every cut follows segments); when carving, the
 //      triangles behind a non-segment hull edge are reachable from the outside and reported,
 //      with all that is reachable from them without crossing a segment,

@@ -101,4 +101,17 @@ LocalMesh make_local(const Mesh& mesh, const std::vector<uint8_t>& used) {
   return lm;
 }
 
+uint32_t add_copy(LocalMesh& lm, uint32_t v) {
+  if (lm.primary.empty()) {
+    lm.primary.resize(lm.points.size());
+    for (uint32_t u = 0; u < lm.primary.size(); ++u) lm.primary[u] = u;
+  }
+  const uint32_t c = lm.points.size();
+  const Point p = lm.points[v];  // a copy: push_back may reallocate under a reference
+  lm.points.push_back(p);
+  lm.vertex_id.push_back(lm.vertex_id[v]);
+  lm.primary.push_back(lm.primary[v]);
+  return c;
+}
+
 }  // namespace circumspect::properties::detail

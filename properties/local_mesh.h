@@ -27,7 +27,15 @@ struct LocalMesh {
   FlatVector<uint32_t> vertex_id;    // local vertex → mesh vertex
   FlatVector<uint32_t> local_of;     // mesh vertex → local vertex, or UINT32_MAX when unused
   FlatVector<uint32_t> triangle_id;  // local triangle → mesh triangle
+  // Split vertices (valid.cpp, PSLGs only): a vertex whose triangles form several fans gets one
+  // copy per further fan, appended after the used vertices with the same point and vertex_id,
+  // and the triangles of that fan name the copy. primary[c] is the local vertex c copies
+  // (primary[v] = v for the others); empty when nothing is split. local_of names the primary.
+  FlatVector<uint32_t> primary;
 };
+
+// Appends a copy of local vertex v (see LocalMesh::primary) and returns its number.
+uint32_t add_copy(LocalMesh& local, uint32_t v);
 
 // Requires every triangle index in range and every used coordinate finite (layer 1).
 // `used[v]` marks the mesh vertices some triangle uses.

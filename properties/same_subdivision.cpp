@@ -3,7 +3,8 @@
 // whose four points are exactly cocircular (oracle::incircle == 0); each region is then
 // identified by its boundary — the set of its directed boundary edges, by coordinates, so the
 // two meshes need not number Steiner points alike. A region's boundary chain determines the
-// region (by winding number), so equal boundary sets mean equal regions.
+// region (by winding number), so equal boundary sets mean equal regions. Steiner points of the
+// two meshes within tolerance of each other are taken as one (check.h) before comparing.
 
 #include <algorithm>
 #include <array>
@@ -11,7 +12,9 @@
 #include <numeric>
 
 #include "oracle/exact.h"
+#include "oracle/exact_extra.h"
 #include "properties/check.h"
+#include "properties/segment_index.h"
 #include "properties/topology.h"
 #include "properties/violations.h"
 
@@ -120,23 +123,55 @@ Violation describe(const Mesh& m, const Subdivision& s, uint32_t region, const c
   return v;
 }
 
+// b's vertices with each Steiner vertex (index >= n) moved onto the nearest Steiner vertex of a
+// within tolerance of it (check.h). a's Steiner vertices are sorted by x, and only those in the
+// widened box of each of b's are tested exactly.
+std::vector<Point> matched_vertices(const Mesh& a, const Mesh& b, std::size_t n) {
+  std::vector<Point> out = b.vertices;
+  std::vector<uint32_t> steiner;
+  for (uint32_t v = n; v < a.vertices.size(); ++v) steiner.push_back(v);
+  if (steiner.empty()) return out;
+  const auto& pa = a.vertices;
+  std::sort(steiner.begin(), steiner.end(), [&](uint32_t u, uint32_t v) {
+    return pa[u].x < pa[v].x || (pa[u].x == pa[v].x && u < v);
+  });
+  for (std::size_t j = n; j < b.vertices.size(); ++j) {
+    const Point& q = b.vertices[j];
+    const double m = std::max(std::abs(q.x), std::abs(q.y));
+    const double reach = detail::tolerance_reach(m);
+    auto first = std::lower_bound(steiner.begin(), steiner.end(), q.x - reach,
+                                  [&](uint32_t v, double x) { return pa[v].x < x; });
+    uint32_t best = kNone;
+    for (auto it = first; it != steiner.end() && pa[*it].x <= q.x + reach; ++it) {
+      const Point& p = pa[*it];
+      if (!detail::in_widened_box(q, q, m, p) || !oracle::within_tolerance(p, p, q)) continue;
+      if (best == kNone || oracle::compare_distances(q, p, pa[best]) < 0 ||
+          (oracle::compare_distances(q, p, pa[best]) == 0 && *it < best))
+        best = *it;
+    }
+    if (best != kNone) out[j] = pa[best];
+  }
+  return out;
+}
+
 }  // namespace
 
-std::vector<Violation> same_subdivision(const Input& /*input*/, const Mesh& a, const Mesh& b,
+std::vector<Violation> same_subdivision(const Input& input, const Mesh& a, const Mesh& b,
                                         unsigned index_base) {
   for (auto [m, name] : {std::pair{&a, "A"}, std::pair{&b, "B"}}) {
     std::string problem = mesh_problem(*m);
     if (!problem.empty())
       return {{"same-subdivision", {}, {}, std::string("mesh ") + name + " " + problem}};
   }
-  Subdivision sa = subdivide(a), sb = subdivide(b);
+  Mesh matched{matched_vertices(a, b, input.points.size()), b.triangles, b.segments};
+  Subdivision sa = subdivide(a), sb = subdivide(matched);
   std::size_t i = 0, j = 0;
   while (i < sa.order.size() || j < sb.order.size()) {
     int c = i == sa.order.size()   ? 1
             : j == sb.order.size() ? -1
                                    : compare(sa, sa.order[i], sb, sb.order[j]);
     if (c < 0) return {describe(a, sa, sa.order[i], "A", "B", index_base)};
-    if (c > 0) return {describe(b, sb, sb.order[j], "B", "A", index_base)};
+    if (c > 0) return {describe(matched, sb, sb.order[j], "B", "A", index_base)};
     ++i, ++j;
   }
   return {};

@@ -5,8 +5,10 @@
 
 namespace circumspect::properties::detail {
 
-Topology::Topology(std::span<const Triangle> triangles, std::size_t vertex_count)
+Topology::Topology(std::span<const Triangle> triangles, std::size_t vertex_count,
+                   std::span<const uint32_t> primary)
     : triangles_(triangles),
+      primary_(primary),
       halfedges_(3 * triangles.size()),
       twin_(3 * triangles.size()),
       degree_(vertex_count, 0),
@@ -32,10 +34,18 @@ Topology::Topology(std::span<const Triangle> triangles, std::size_t vertex_count
   for (std::size_t v = 0; v < vertex_count; ++v)
     match_bucket(bucket.data() + begin[v], bucket.data() + begin[v + 1]);
   for (uint32_t h = 0; h < halfedges_; ++h) {
-    uint32_t v = origin(h);
+    uint32_t v = corner(h);
     ++degree_[v];
+    if (twin_[h] == kNone && first_out_[v] != kNone && twin_[first_out_[v]] == kNone)
+      multi_boundary_.push_back(v);  // a second boundary half-edge leaves v
     if (first_out_[v] == kNone || twin_[h] == kNone) first_out_[v] = h;
   }
+  std::sort(multi_boundary_.begin(), multi_boundary_.end());
+  multi_boundary_.erase(std::unique(multi_boundary_.begin(), multi_boundary_.end()),
+                        multi_boundary_.end());
+  for (uint32_t v = 0; v < primary_.size(); ++v)
+    if (primary_[v] != v) copies_.push_back({primary_[v], v});
+  std::sort(copies_.begin(), copies_.end());
 }
 
 // One bucket: the half-edges whose edge has the same smaller endpoint; sorted by the larger,
@@ -80,6 +90,25 @@ uint32_t Topology::find(uint32_t u, uint32_t v) const {
     if (dest(h) == v) found = h;
   });
   return found;
+}
+
+std::vector<std::vector<std::vector<uint32_t>>> open_fans(const Topology& topo,
+                                                          std::span<const uint32_t> vertices) {
+  std::vector<std::vector<std::vector<uint32_t>>> fans(vertices.size());
+  if (vertices.empty()) return fans;
+  for (uint32_t h = 0; h < topo.halfedge_count(); ++h) {
+    if (!topo.is_boundary(h)) continue;
+    auto it = std::lower_bound(vertices.begin(), vertices.end(), topo.corner(h));
+    if (it == vertices.end() || *it != topo.corner(h)) continue;
+    std::vector<uint32_t> fan;
+    const uint32_t v = topo.corner(h);
+    // Each step enters a new triangle of v's, so degree(v) steps bound a sound walk.
+    for (uint32_t g = h; g != kNone && fan.size() < topo.degree(v);
+         g = topo.twin(Topology::prev(g)))
+      fan.push_back(g);
+    fans[it - vertices.begin()].push_back(std::move(fan));
+  }
+  return fans;
 }
 
 }  // namespace circumspect::properties::detail

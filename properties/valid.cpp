@@ -22,6 +22,26 @@
 //      the cycles; just left of C_i (where its triangles are) D = L_i and just right D = L_i − 1,
 //      with L_i = [C_i counter-clockwise] + Σ_{j≠i} wind(C_j, v) for any vertex v of C_i. Every
 //      face borders some cycle, so D ∈ {0, 1} everywhere iff L_i = 1 for all i (checked exactly).
+// SPLIT VERTICES (PSLGs). A carved domain's kept regions may touch at one vertex v (two squares
+// sharing a corner; the opposite cells at a crossing), so v's triangles form several open fans.
+// Checked instead of (3) there: the fans' angular sectors are pairwise disjoint, meeting only at
+// v (valid_structure.cpp, exact orient2d). Each fan then gets its own copy of v (local_mesh.h)
+// and the cycles are traced per copy: every copy has one boundary half-edge in and one out, so
+// (3) holds for the copies, and a cycle enters and leaves a copy through its own fan's two
+// boundary rays. The cycles are then simple and disjoint but for touching at such vertices
+// (first_contact allows two edges that end at one split vertex, unless they run along one ray).
+// (4b) stays sound: pull each copy a distance δ into its fan's sector along its bisector. The
+// sectors are disjoint, so the pulled cycles are simple and pairwise disjoint, and (4b) applies
+// to them. A cycle changes only along the two thin triangles between its old and new corner, so
+// for any p off the edges and δ small enough every winding number at p is unchanged: D(p) is
+// the same for the pulled cycles. A shared point is measure zero; what matters is that the fans
+// do not overlap each other, which the sector check establishes. L_i is evaluated at a point
+// just left of C_i's first edge next to its first vertex, symbolically (boundary.h
+// winding_beside: inside the triangle on that edge, on no line through two vertices), summing
+// wind(C_j, ·) over all cycles, C_i included: the same L_i as [C_i ccw] + Σ_{j≠i} wind(C_j, v)
+// but defined even when every vertex of C_i is shared with another cycle.
+// Euler (euler.cpp) counts the split mesh: V is the number of vertex copies, one per fan, so a
+// component is a surface whose boundary cycles are the traced ones, χ = 2 − B as before.
 // Hence D ≤ 1 off the edges: the open triangles are pairwise disjoint (two open sets that meet,
 // meet in an open set, which holds points off every edge) — no overlap; and the closed triangles
 // cover exactly the closure of {D = 1}, i.e. P (4a) or the region the cycles bound (4b) — no gap
@@ -131,16 +151,30 @@ void check_region_boundary(const Context& ctx, Violations& out) {
   }
   for (std::size_t i = 0; i < ctx.cycles.size(); ++i) {
     const Cycle& ci = ctx.cycles[i];
-    int left = simple_orientation(pts, ci) > 0 ? 1 : 0;
-    for (std::size_t j = 0; j < ctx.cycles.size(); ++j) {
-      bool on = false;
-      if (j != i) left += winding(pts, ctx.cycles[j], pts[ci.vertices[0]], on);
-    }
+    int left = 0;  // D just left of C_i's first edge, next to its first vertex
+    for (const Cycle& cj : ctx.cycles) left += winding_beside(pts, cj, ci);
     if (left != 1)
       out.add(kValid, cycle_triangles(ctx, ci), ctx.vids(ci.vertices),
               "triangles along the boundary cycle through vertex " + ctx.vname(ci.vertices[0]) +
                   " are covered " + std::to_string(left) + " times (overlap)");
   }
+}
+
+// PSLGs (check_structure admits several fans only there, with disjoint sectors): every fan of
+// a vertex but its first gets a copy of the vertex (local_mesh.h), and the topology is rebuilt
+// over the split triangles. Twins do not change (two triangles on one edge are in one fan at
+// each end), so only fans, the boundary cycles and the vertex count of each component do.
+void split_vertices(Context& ctx) {
+  const std::vector<uint32_t> bowties = ctx.topology->multi_boundary();
+  const auto fans = open_fans(*ctx.topology, bowties);
+  LocalMesh& local = *ctx.local;
+  for (std::size_t i = 0; i < bowties.size(); ++i)
+    for (std::size_t k = 1; k < fans[i].size(); ++k) {
+      const uint32_t copy = add_copy(local, bowties[i]);
+      for (uint32_t h : fans[i][k]) local.triangles[h / 3][h % 3] = copy;
+    }
+  ctx.topology.emplace(ctx.ltriangles(), ctx.lpoints().size(),
+                       std::span<const uint32_t>(local.primary.data(), local.primary.size()));
 }
 
 }  // namespace
@@ -152,6 +186,7 @@ void check_valid(Context& ctx, Violations& out) {
   ctx.topology.emplace(ctx.ltriangles(), ctx.lpoints().size());
   ctx.level = Level::indexed;
   if (!check_structure(ctx, out)) return;
+  if (!ctx.topology->multi_boundary().empty()) split_vertices(ctx);
   ctx.level = Level::manifold;
   ctx.cycles = trace_cycles(*ctx.topology);
   const std::size_t before = out.count(kValid);

@@ -1,6 +1,7 @@
 // valid, layer 2: the local premises of valid.cpp's covering argument — every triangle strictly
 // counter-clockwise, no directed edge used twice (so no edge in more than two triangles and no
-// repeated triangle), and every vertex link a single fan.
+// repeated triangle), and every vertex link a single fan or, for a PSLG, several open fans with
+// pairwise disjoint angular sectors (a bow-tie where kept regions touch; valid.cpp splits it).
 
 #include <algorithm>
 #include <array>
@@ -112,15 +113,72 @@ bool single_fan(const Topology& topo, uint32_t v) {
   return steps == topo.degree(v);
 }
 
+// Direction of a → b in [0, π) ("upper") or [π, 2π); exact (comparisons only).
+bool upper(const Point& a, const Point& b) { return b.y > a.y || (b.y == a.y && b.x > a.x); }
+
+// Whether the direction v → a comes strictly before v → b counter-clockwise from (1, 0).
+bool angle_before(const Point& v, const Point& a, const Point& b) {
+  if (upper(v, a) != upper(v, b)) return upper(v, a);
+  return oracle::orient2d(v, a, b) > 0;
+}
+
+// PSLGs: v's triangles form several open fans (a bow-tie), which a carved domain allows when the
+// fans' angular sectors are disjoint (valid.cpp, "split vertices"). Each fan sweeps
+// counter-clockwise from its first ray (the far end of its boundary half-edge leaving v) through
+// one ray per triangle, each step turning by less than half a turn. With the fans ordered by
+// their first rays, the sectors are disjoint (as closed sectors, meeting only at v) exactly when
+// no fan's sweep reaches the first ray of the next: a sweep that passed it would meet it inside
+// one step, and that step's half-open arc (r, r'] contains n exactly when
+// orient(v, r, n) > 0 and orient(v, n, r') >= 0 (the arc is less than half a turn).
+// True when they are disjoint; otherwise reports the two fans that overlap.
+bool fans_disjoint(const Context& ctx, uint32_t v, std::vector<std::vector<uint32_t>> fans,
+                   Violations& out) {
+  const Topology& topo = *ctx.topology;
+  const Point& pv = ctx.lp(v);
+  auto first_ray = [&](const std::vector<uint32_t>& f) -> const Point& {
+    return ctx.lp(topo.dest(f.front()));
+  };
+  std::sort(fans.begin(), fans.end(), [&](const auto& f, const auto& g) {
+    return angle_before(pv, first_ray(f), first_ray(g));
+  });
+  for (std::size_t i = 0; i < fans.size(); ++i) {
+    const auto& fan = fans[i];
+    const auto& next = fans[(i + 1) % fans.size()];
+    const Point& n = first_ray(next);
+    bool overlap = !angle_before(pv, first_ray(fan), n) && !angle_before(pv, n, first_ray(fan));
+    for (std::size_t j = 0; j < fan.size() && !overlap; ++j) {
+      const Point& r = ctx.lp(topo.dest(fan[j]));
+      const Point& r2 = ctx.lp(topo.apex(fan[j]));
+      overlap = oracle::orient2d(pv, r, n) > 0 && oracle::orient2d(pv, n, r2) >= 0;
+    }
+    if (!overlap) continue;
+    std::vector<uint32_t> ts;
+    for (const auto* f : {&fan, &next})
+      for (uint32_t h : *f) ts.push_back(ctx.tid(Topology::triangle_of(h)));
+    std::sort(ts.begin(), ts.end());
+    out.add(kValid, ts, {ctx.vid(v)},
+            "two fans of triangles around vertex " + ctx.vname(v) +
+                " overlap (their angular sectors are not disjoint)");
+    return false;
+  }
+  return true;
+}
+
 bool check_fans(const Context& ctx, Violations& out) {
   const Topology& topo = *ctx.topology;
   const auto& tris = ctx.ltriangles();
   bool ok = true;
+  std::vector<uint32_t> bowties;  // PSLGs: several open fans, decided below
   // Vertices in order of first appearance in the triangle list, for memory locality.
   std::vector<uint8_t> seen(topo.vertex_count(), 0);
   for (const Triangle& tri : tris)
     for (uint32_t v : tri) {
       if (seen[v] || (seen[v] = 1, single_fan(topo, v))) continue;
+      if (ctx.pslg && std::binary_search(topo.multi_boundary().begin(),
+                                         topo.multi_boundary().end(), v)) {
+        bowties.push_back(v);
+        continue;
+      }
       ok = false;
       std::vector<uint32_t> ts;
       if (out.wants(kValid))  // a full scan, but only for the violations that are listed
@@ -130,6 +188,25 @@ bool check_fans(const Context& ctx, Violations& out) {
       out.add(kValid, ts, {ctx.vid(v)},
               "the triangles around vertex " + ctx.vname(v) + " form more than one fan (bow-tie)");
     }
+  std::sort(bowties.begin(), bowties.end());
+  auto fans = open_fans(topo, bowties);
+  for (std::size_t i = 0; i < bowties.size(); ++i) {
+    const uint32_t v = bowties[i];
+    std::size_t covered = 0;
+    for (const auto& f : fans[i]) covered += f.size();
+    if (covered == topo.degree(v)) {
+      ok = fans_disjoint(ctx, v, std::move(fans[i]), out) && ok;
+      continue;
+    }
+    ok = false;
+    std::vector<uint32_t> ts;
+    for (uint32_t t = 0; t < tris.size(); ++t)
+      if (tris[t][0] == v || tris[t][1] == v || tris[t][2] == v) ts.push_back(ctx.tid(t));
+    std::sort(ts.begin(), ts.end());
+    out.add(kValid, ts, {ctx.vid(v)},
+            "the triangles around vertex " + ctx.vname(v) +
+                " form a closed fan and more triangles (overlap)");
+  }
   return ok;
 }
 

@@ -1,12 +1,18 @@
 // vertices: every distinct input location is a mesh vertex exactly once, at its first copy's
 // index (DESIGN.md: duplicates merged onto the first copy; the mesh's first vertices are the
 // input points in input order); Steiner points (indices past the input's) only where the
-// expectation allows them, each used and at a location of its own.
+// expectation allows them, each used and at a location of its own; for cdt only at crossings of
+// input segments, within the tolerance of oracle/exact_extra.h.
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
+#include "oracle/exact.h"
+#include "oracle/exact_extra.h"
 #include "properties/boundary.h"
 #include "properties/checkers.h"
+#include "properties/segment_index.h"
 
 namespace circumspect::properties::detail {
 namespace {
@@ -58,25 +64,69 @@ void check_input_points(const Context& ctx, Violations& out) {
   }
 }
 
-// Steiner points: forbidden for dt and cdt; otherwise used, and not at an existing location.
-void check_steiner_points(const Context& ctx, Violations& out) {
+// cdt: whether p is within tolerance of two input segments that are not on one line (two
+// segments on one line overlap or merge; no crossing of theirs makes a Steiner point). Any two
+// count, not only two that cross exactly: the Steiner point of a near-crossing that a rounded
+// piece bends across sits on segments that need not meet at all.
+bool at_crossing(const Context& ctx, const SegmentIndex& index, const Point& p) {
+  const auto& pts = ctx.input.points;
+  const Segment* first = nullptr;
+  for (uint32_t s : index.near(p)) {
+    const Segment& seg = ctx.input.segments[s];
+    const Point &a = pts[seg[0]], &b = pts[seg[1]];
+    if (!oracle::within_tolerance(a, b, p)) continue;
+    if (!first) {
+      first = &seg;
+      continue;
+    }
+    // On one line with the first: then with every earlier one too, so comparing with the first
+    // decides whether any pair is not on one line.
+    const Point &c = pts[(*first)[0]], &d = pts[(*first)[1]];
+    if (oracle::orient2d(c, d, a) != 0 || oracle::orient2d(c, d, b) != 0) return true;
+  }
+  return false;
+}
+
+// Steiner points: none for dt; for cdt only at crossings of input segments (used, or in a hole
+// as an input point may be: a crossing inside a hole is removed with it); for conforming and
+// quality anywhere, but used. Wherever allowed, not at an existing location.
+void check_steiner_points(Context& ctx, Violations& out) {
   const std::size_t n = ctx.input.points.size(), V = ctx.mesh.vertices.size();
-  std::vector<uint32_t> located;  // input locations and used Steiner points: all distinct
+  const bool allowed = ctx.steiner_allowed || ctx.steiner_at_crossings;
+  std::vector<uint32_t> located;  // input locations and allowed Steiner points: all distinct
   for (uint32_t i = 0; i < std::min(n, V); ++i)
     if (ctx.points.rep[i] == i) located.push_back(i);
+  std::optional<SegmentIndex> index;
+  std::size_t crossings = 0;
   for (uint32_t v = n; v < V; ++v) {
-    if (!ctx.steiner_allowed) {
+    const Point& p = ctx.mesh.vertices[v];
+    if (!allowed) {
       out.add(kVertices, {}, {v},
               "extra vertex " + ctx.num(v) + " (a Steiner point; " +
                   std::string(expectation_name(ctx.expect.kind)) + " allows none)");
-    } else if (!ctx.used[v]) {
-      out.add(kVertices, {}, {v},
-              "Steiner vertex " + ctx.num(v) + " is used by no triangle");
-    } else {
-      located.push_back(v);
+      continue;
     }
+    const bool hidden = ctx.steiner_at_crossings && std::isfinite(p.x) && std::isfinite(p.y) &&
+                        uncovered(ctx, p);
+    if (!ctx.used[v] && !hidden) {
+      out.add(kVertices, {}, {v}, "Steiner vertex " + ctx.num(v) + " is used by no triangle");
+      continue;
+    }
+    if (ctx.steiner_at_crossings) {
+      if (!index) index.emplace(ctx.input, ctx.points.rep);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !at_crossing(ctx, *index, p)) {
+        uint32_t t = some_triangle(ctx, v);
+        out.add(kVertices, t == kNone ? std::vector<uint32_t>{} : std::vector<uint32_t>{t}, {v},
+                "extra vertex " + ctx.num(v) +
+                    " is not at a crossing of input segments (within T of fewer than two not "
+                    "on one line; " + std::string(oracle::kToleranceText) + ")");
+        continue;
+      }
+      ++crossings;
+    }
+    located.push_back(v);
   }
-  if (!ctx.steiner_allowed) return;
+  if (!allowed) return;
   const auto& pts = ctx.mesh.vertices;
   std::sort(located.begin(), located.end(), [&](uint32_t a, uint32_t b) {
     return lex_less(pts[a], pts[b]) || (pts[a] == pts[b] && a < b);
@@ -86,6 +136,11 @@ void check_steiner_points(const Context& ctx, Violations& out) {
       out.add(kVertices, {}, {located[k - 1], located[k]},
               "vertices " + ctx.num(located[k - 1]) + " and " + ctx.num(located[k]) +
                   " are at the same location");
+  if (crossings > 0)
+    ctx.notes.push_back("vertices: " + std::to_string(crossings) +
+                        " Steiner points accepted at crossings of input segments, each within "
+                        "T of two segments not on one line (" +
+                        std::string(oracle::kToleranceText) + ")");
 }
 
 }  // namespace

@@ -104,3 +104,100 @@ TEST_CASE("AngleBound agrees with atan2 away from the bound", "[oracle][angle]")
   CHECK_THROWS_AS(oracle::AngleBound(180), std::invalid_argument);
   CHECK_THROWS_AS(oracle::AngleBound(NAN), std::invalid_argument);
 }
+
+TEST_CASE("within_tolerance is exact at T = 2^-40·M + 2^-1060", "[oracle][exact-extra]") {
+  const double t40 = std::ldexp(1.0, -40);
+  // M = 1: T = 2^-40 + 2^-1060 lies strictly between the double 2^-40 and the next one.
+  CHECK(oracle::within_tolerance({0, 0}, {1, 0}, {0.5, 0}));
+  CHECK(oracle::within_tolerance({0, 0}, {1, 0}, {0.5, t40}));
+  CHECK(oracle::within_tolerance({0, 0}, {1, 0}, {0.5, -t40}));
+  CHECK_FALSE(oracle::within_tolerance({0, 0}, {1, 0}, {0.5, std::nextafter(t40, 1.0)}));
+  // Past an end the distance is to the end point: 2^-41·√2 < T, 2^-40·√2 > T.
+  const double t41 = std::ldexp(1.0, -41);
+  CHECK(oracle::within_tolerance({0, 0}, {1, 0}, {1 + t41, t41}));
+  CHECK_FALSE(oracle::within_tolerance({0, 0}, {1, 0}, {1 + t40, t40}));
+  CHECK_FALSE(oracle::within_tolerance({0, 0}, {1, 0}, {-t40, t40}));
+  CHECK(oracle::within_tolerance({0, 0}, {1, 0}, {-t40, 0}));
+  // On the segment's line but past its end by 1000·2^-40: the closed segment, not the line.
+  CHECK_FALSE(oracle::within_tolerance({0, 0}, {1, 0}, {1 + 1000 * t40, 0}));
+  // Large coordinates: M = 2^1000, T = 2^960 + 2^-1060.
+  const double big = std::ldexp(1.0, 1000), t960 = std::ldexp(1.0, 960);
+  CHECK(oracle::within_tolerance({0, 0}, {big, 0}, {big / 2, t960}));
+  CHECK_FALSE(oracle::within_tolerance({0, 0}, {big, 0}, {big / 2, std::nextafter(t960, big)}));
+  CHECK(oracle::within_tolerance({-big, -big}, {big, big}, {0, t960}));
+  // Subnormals: the absolute term. A point (a == b) at distance 2^-1060 is within; one ulp
+  // (2^-1074) further is not, as 2^-40·M adds only about 2^-1100.
+  const double s = std::ldexp(1.0, -1060), ulp = std::ldexp(1.0, -1074);
+  CHECK(oracle::within_tolerance({0, 0}, {0, 0}, {s, 0}));
+  CHECK_FALSE(oracle::within_tolerance({0, 0}, {0, 0}, {s + ulp, 0}));
+  CHECK(oracle::within_tolerance({ulp, 0}, {ulp, 0}, {ulp, 0}));
+  // Symmetric in a and b, and exact on a slanted segment.
+  CHECK(oracle::within_tolerance({7, 3}, {0, 0}, {35.0 / 12, 1.25}));
+  CHECK_FALSE(oracle::within_tolerance({7, 3}, {0, 0}, {35.0 / 12, 1.25 + std::ldexp(1.0, -20)}));
+}
+
+TEST_CASE("within_tolerance agrees with long double far from the bound", "[oracle][exact-extra]") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1), lg(-44, -36);
+  int inside = 0, outside = 0;
+  for (int k = 0; k < 2000; ++k) {
+    Point a{u(rng), u(rng)}, b{u(rng), u(rng)};
+    double t = 0.2 + 0.6 * (u(rng) + 1) / 2;  // the foot of the perpendicular, inside
+    long double nx = -(b.y - a.y), ny = b.x - a.x, len = std::sqrt(nx * nx + ny * ny);
+    double d = std::ldexp(1.0, int(lg(rng)));
+    Point p{double(a.x + t * (b.x - a.x) + d * nx / len),
+            double(a.y + t * (b.y - a.y) + d * ny / len)};
+    long double m = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y),
+                              std::abs(p.x), std::abs(p.y)});
+    long double dist = std::abs(((long double)p.x - a.x) * nx + ((long double)p.y - a.y) * ny) / len;
+    long double tol = std::ldexp(m, -40);
+    if (dist < 0.99L * tol) {
+      CHECK(oracle::within_tolerance(a, b, p));
+      ++inside;
+    } else if (dist > 1.01L * tol) {
+      CHECK_FALSE(oracle::within_tolerance(a, b, p));
+      ++outside;
+    }
+  }
+  CHECK(inside > 300);
+  CHECK(outside > 300);
+}
+
+TEST_CASE("compare_distances is exact", "[oracle][exact-extra]") {
+  CHECK(oracle::compare_distances({0, 0}, {1, 0}, {0, 1}) == 0);
+  CHECK(oracle::compare_distances({0, 0}, {1, 0}, {0, std::nextafter(1.0, 2.0)}) == -1);
+  CHECK(oracle::compare_distances({0, 0}, {0, std::nextafter(1.0, 2.0)}, {1, 0}) == 1);
+  const double tiny = std::ldexp(1.0, -1074);
+  CHECK(oracle::compare_distances({0, 0}, {tiny, 0}, {0, 2 * tiny}) == -1);
+  CHECK(oracle::compare_distances({1e300, 0}, {0, 0}, {2e300, 0}) == 0);
+}
+
+TEST_CASE("ray_meets_segment follows the ray up to the line, exactly", "[oracle][exact-extra]") {
+  // From the origin along (1,1) + (1,-1) = (2, 0), up to the line x = 4.
+  const Point v{0, 0}, w1{1, 1}, w2{1, -1}, p{4, -1}, q{4, 1};
+  auto meets = [&](Point s0, Point s1) { return oracle::ray_meets_segment(v, w1, w2, s0, s1, p, q); };
+  CHECK(meets({2, -1}, {2, 1}));          // across it
+  CHECK_FALSE(meets({5, -1}, {5, 1}));    // beyond the line
+  CHECK(meets({4, -1}, {4, 1}));          // on the line: included
+  CHECK_FALSE(meets({-1, -1}, {-1, 1}));  // behind v
+  CHECK_FALSE(meets({2, 0.5}, {2, 1}));   // beside it
+  CHECK(meets({2, 0}, {2, 1}));           // an end on the ray
+  CHECK_FALSE(meets({0, -1}, {0, 1}));    // only through v itself
+  CHECK_FALSE(meets({0, 0}, {3, 3}));     // from v, off the ray
+  CHECK(meets({1, 0}, {3, 0}));           // along the ray
+  CHECK_FALSE(meets({-3, 0}, {-1, 0}));   // along the line, behind
+  CHECK_FALSE(meets({-1, 0}, {0, 0}));    // along the line, ending at v
+  CHECK(meets({-1, 0}, {0.5, 0}));        // along the line, through v onto the ray
+  CHECK_FALSE(meets({5, 0}, {6, 0}));     // along the line, past the line x = 4
+  CHECK(meets({4, 0}, {6, 0}));           // along the line, from the line x = 4 on
+  // A near miss one ulp from the ray, at 2^-1074 scale.
+  const double e = std::ldexp(1.0, -1074);
+  CHECK_FALSE(meets({2, e}, {3, e}));
+  CHECK(meets({2, e}, {3, -e}));
+  CHECK_THROWS_AS(oracle::ray_meets_segment(v, w1, {-1, -1}, {2, -1}, {2, 1}, p, q),
+                  std::invalid_argument);  // zero direction
+  CHECK_THROWS_AS(oracle::ray_meets_segment(v, w1, w2, {2, -1}, {2, 1}, {-4, -1}, {-4, 1}),
+                  std::invalid_argument);  // the line is behind
+  CHECK_THROWS_AS(oracle::ray_meets_segment(v, w1, w2, {2, -1}, {2, 1}, {0, 1}, {4, 1}),
+                  std::invalid_argument);  // parallel
+}

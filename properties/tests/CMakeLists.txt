@@ -2,8 +2,11 @@
 # predicates/ or impl/.
 circumspect_add_test(properties_tests properties SOURCES
   triangulate.cpp
+  bowtie_test.cpp
   check_test.cpp
   constraints_test.cpp
+  constrained_global_test.cpp
+  crossings_test.cpp
   delaunay_test.cpp
   domain_test.cpp
   euler_test.cpp
@@ -11,6 +14,7 @@ circumspect_add_test(properties_tests properties SOURCES
   index_base_test.cpp
   quality_test.cpp
   relabel_test.cpp
+  piecewise_test.cpp
   same_subdivision_test.cpp
   valid_test.cpp
   vertices_test.cpp

@@ -91,3 +91,39 @@ TEST_CASE("same-subdivision: meshes without triangles", "[properties][same-subdi
   CHECK_FALSE(properties::same_subdivision(in, two, none).empty());
   CHECK_FALSE(properties::same_subdivision(in, none, two).empty());
 }
+
+// Two cdt meshes of one crossing input may round its Steiner point differently: a few ulps
+// apart they are one point (the tolerance of check.h), 2^-20 apart they are not.
+TEST_CASE("same-subdivision: Steiner points within tolerance are one point",
+          "[properties][same-subdivision]") {
+  Input in{{{0, 0}, {7, 3}, {0, 3}, {5, 0}}, {{0, 1}, {2, 3}}, {}};
+  const Point s{35.0 / 12, 1.25};  // the crossing, rounded
+  auto with = [&](Point steiner, bool extra) {
+    Mesh m = mesh_of(in.points, {{0, 3, 4}, {3, 1, 4}, {1, 2, 4}, {2, 0, 4}});
+    // B may number its Steiner points differently: an unused one first.
+    if (extra) {
+      m.vertices.push_back({100, 100});
+      for (auto& t : m.triangles)
+        for (auto& v : t)
+          if (v == 4) v = 5;
+    }
+    m.vertices.push_back(steiner);
+    return m;
+  };
+  const Mesh a = with(s, false);
+  const Point ulp{std::nextafter(s.x, 10.0), std::nextafter(s.y, 0.0)};
+  CHECK(properties::same_subdivision(in, a, with(ulp, false)).empty());
+  CHECK(properties::same_subdivision(in, a, with(ulp, true)).empty());
+  CHECK(properties::same_subdivision(in, with(ulp, true), a).empty());  // either way round
+  auto apart = properties::same_subdivision(in, a, with({s.x, s.y + std::ldexp(1.0, -20)}, false));
+  INFO(dump(apart));
+  CHECK(flags(apart, "same-subdivision", "is not a region of mesh"));
+  SECTION("the nearest of several candidates") {
+    Mesh two = a;  // A has a second Steiner point 2 ulps the other way, unused
+    two.vertices.push_back({std::nextafter(std::nextafter(s.x, 0.0), 0.0), s.y});
+    CHECK(properties::same_subdivision(in, two, with(ulp, false)).empty());
+    Mesh swapped = two;  // now the far one is the used one: B's point maps to the unused one
+    std::swap(swapped.vertices[4], swapped.vertices[5]);
+    CHECK_FALSE(properties::same_subdivision(in, swapped, with(ulp, false)).empty());
+  }
+}

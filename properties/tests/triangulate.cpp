@@ -68,6 +68,11 @@ std::vector<Triangle> sweep_triangulation(const std::vector<Point>& p) {
 }
 
 void make_delaunay(const std::vector<Point>& p, std::vector<Triangle>& tris) {
+  make_constrained_delaunay(p, tris, {});
+}
+
+void make_constrained_delaunay(const std::vector<Point>& p, std::vector<Triangle>& tris,
+                               const std::vector<Segment>& fixed) {
   auto key = [](uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; };
   std::unordered_map<uint64_t, uint32_t> owner;  // directed edge → its triangle
   std::vector<std::pair<uint32_t, uint32_t>> stack;
@@ -86,6 +91,9 @@ void make_delaunay(const std::vector<Point>& p, std::vector<Triangle>& tris) {
     stack.pop_back();
     auto i1 = owner.find(key(a, b)), i2 = owner.find(key(b, a));
     if (i1 == owner.end() || i2 == owner.end()) continue;
+    if (std::find(fixed.begin(), fixed.end(), Segment{a, b}) != fixed.end() ||
+        std::find(fixed.begin(), fixed.end(), Segment{b, a}) != fixed.end())
+      continue;
     uint32_t t1 = i1->second, t2 = i2->second;
     uint32_t c = third(t1, a, b), d = third(t2, a, b);
     if (oracle::incircle(p[a], p[b], p[c], p[d]) <= 0) continue;

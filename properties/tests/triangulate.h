@@ -19,6 +19,12 @@ std::vector<Triangle> sweep_triangulation(const std::vector<Point>& points);
 // cocircular quadruples are left as they are).
 void make_delaunay(const std::vector<Point>& points, std::vector<Triangle>& triangles);
 
+// The same, never flipping an edge listed in `fixed` (edges of the triangulation, either
+// direction): Lawson's flips with fixed edges end in the constrained Delaunay triangulation of
+// those edges.
+void make_constrained_delaunay(const std::vector<Point>& points, std::vector<Triangle>& triangles,
+                               const std::vector<Segment>& fixed);
+
 // A (cols+1) × (rows+1) grid of unit cells, each point moved by up to `jitter` (< 0.2) in x and
 // y (boundary points only along the boundary, so the hull is the rectangle); each cell is split by
 // the diagonal that passes the incircle test, which (for such small jitter) makes the whole
