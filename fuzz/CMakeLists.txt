@@ -4,7 +4,7 @@
 #                          oracle only)
 #   circumspect::campaign  the shrinker, the sandbox that runs a case in a child process, and the
 #                          `run` campaign (adds the registry and the checkers)
-circumspect_add_library(fuzz SOURCES decode.cpp generators.cpp mutator.cpp
+circumspect_add_library(fuzz SOURCES decode.cpp generators.cpp pslg_families.cpp mutator.cpp pslg_mutator.cpp
   DEPS circumspect::core circumspect::predicates circumspect::oracle)
 find_package(nlohmann_json REQUIRED)
 circumspect_add_library(campaign SOURCES shrink.cpp sandbox.cpp campaign.cpp report.cpp
@@ -12,9 +12,9 @@ circumspect_add_library(campaign SOURCES shrink.cpp sandbox.cpp campaign.cpp rep
 # nlohmann-json carries verdicts from a case's child process and writes the JSON report.
 target_link_libraries(circumspect_campaign PRIVATE nlohmann_json::nlohmann_json)
 
-# circumspect_fuzz_target(NAME SOURCE... [DEPS ...] [MUTATOR])
+# circumspect_fuzz_target(NAME SOURCE... [DEPS ...] [MUTATOR | PSLG_MUTATOR])
 #   With CIRCUMSPECT_LIBFUZZER: a libFuzzer binary NAME (MUTATOR adds the structure-aware point
-#   mutator, LLVMFuzzerCustomMutator). Otherwise: replay_NAME, the same target linked with the
+#   mutator, PSLG_MUTATOR the PSLG one, as LLVMFuzzerCustomMutator). Otherwise: replay_NAME, the same target linked with the
 #   replay driver, and a CTest test that replays corpus/NAME/.
 set(CIRCUMSPECT_FUZZ_TARGETS "" CACHE INTERNAL "")
 # How a libFuzzer target links its engine; OSS-Fuzz and ClusterFuzzLite pass $LIB_FUZZING_ENGINE
@@ -22,12 +22,14 @@ set(CIRCUMSPECT_FUZZ_TARGETS "" CACHE INTERNAL "")
 set(CIRCUMSPECT_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "link flags of the fuzzing engine")
 separate_arguments(circumspect_fuzz_engine UNIX_COMMAND "${CIRCUMSPECT_FUZZ_ENGINE}")
 function(circumspect_fuzz_target name)
-  cmake_parse_arguments(ARG "MUTATOR" "" "SOURCES;DEPS;DEFINES" ${ARGN})
+  cmake_parse_arguments(ARG "MUTATOR;PSLG_MUTATOR" "" "SOURCES;DEPS;DEFINES" ${ARGN})
   if(CIRCUMSPECT_LIBFUZZER)
     set(exe ${name})
     set(sources ${ARG_SOURCES})
     if(ARG_MUTATOR)
       list(APPEND sources targets/point_mutator.cpp)
+    elseif(ARG_PSLG_MUTATOR)
+      list(APPEND sources targets/pslg_mutator.cpp)
     endif()
     add_executable(${exe} ${sources})
     target_link_options(${exe} PRIVATE ${circumspect_fuzz_engine})
@@ -59,6 +61,20 @@ foreach(impl bowyer-watson dnc flip sweep lift)
 endforeach()
 circumspect_fuzz_target(fuzz_differential SOURCES targets/fuzz_differential.cpp MUTATOR
   DEPS circumspect::registry circumspect::properties)
+
+# The constrained targets: `cdt` once impl/cdt is registered, its CGAL peer (the same claims and
+# conventions) until then; fuzz_cdt_differential compares the one with cgal-cdt.
+if(TARGET circumspect::impl_cdt)
+  set(circumspect_fuzz_cdt_impl cdt)
+else()
+  set(circumspect_fuzz_cdt_impl cgal-cdt)
+endif()
+message(STATUS "fuzz_cdt and fuzz_cdt_differential fuzz '${circumspect_fuzz_cdt_impl}'")
+foreach(target fuzz_cdt fuzz_cdt_differential)
+  circumspect_fuzz_target(${target} SOURCES targets/${target}.cpp PSLG_MUTATOR
+    DEPS circumspect::registry circumspect::properties
+    DEFINES CIRCUMSPECT_FUZZ_IMPL="${circumspect_fuzz_cdt_impl}")
+endforeach()
 
 # `fuzz_targets` builds every target in either mode.
 add_custom_target(fuzz_targets)

@@ -83,10 +83,15 @@ std::string evaluate_here(const Subject& subject, const Input& input, bool keep_
   // A mesh with no triangles that passes the checks is certified as the only right answer
   // (fewer than three distinct points, or all collinear), so there is nothing to compare; and
   // CGAL, the usual reference, takes quadratic time on collinear input (17.6 s at 10^5 points).
-  if (found.empty() && subject.reference && !mesh.triangles.empty()) {
+  // Crossing segments are split where each implementation rounds (or snaps) their crossing, a
+  // policy of its own (properties::crossing_rounded): such meshes are certified, not compared.
+  const bool pslg = subject.expect.kind != properties::Expectation::dt;
+  if (found.empty() && subject.reference && !mesh.triangles.empty() &&
+      !(pslg && properties::crossing_rounded(input))) {
     Options reference_options;
     reference_options.min_angle_deg = subject.options.min_angle_deg;
     reference_options.max_area = subject.options.max_area;
+    reference_options.keep_convex_hull = subject.options.keep_convex_hull;
     // The reference's own failure is not the subject's: the subject's mesh is certified by the
     // exact checks already, so the comparison is skipped and the run says why.
     try {
@@ -226,7 +231,18 @@ struct Case {
   Input input;
   bool generated = false;
   std::size_t pending = 0;  // subjects not yet reported
+  bool pslg = false;        // from a PSLG family: run only by subjects that read segments
 };
+
+// PSLG families at most this large in the default ladder: a constrained triangulation and its
+// check cost several times a point set's, and the benchmark, not the campaign, covers 10^5.
+constexpr std::size_t kDefaultPslgSizeLimit = 10000;
+
+// The PSLG units of the constrained fuzz targets (fuzz_cdt, fuzz_cdt_differential) live in
+// directories named after them; they decode as those targets decode them.
+bool holds_pslg_units(const std::filesystem::path& file) {
+  return file.parent_path().filename().string().rfind("fuzz_cdt", 0) == 0;
+}
 
 }  // namespace
 
@@ -238,6 +254,10 @@ std::string input_file_text(const std::vector<std::string>& header, const Input&
     out += '\n';
   }
   return out + (input_file_extension(input) == ".poly" ? poly_text(input) : node_text(input.points));
+}
+
+bool family_applies(const Family& family, std::string_view expect) {
+  return !family.pslg || expect != "dt";
 }
 
 std::string_view input_file_extension(const Input& input) {
@@ -334,9 +354,12 @@ std::vector<std::pair<CaseOrigin, Input>> corpus_inputs(
         out.emplace_back(origin, read_input(p));
       } else if (ext.empty() || ext == ".bin") {
         std::string bytes = read_file_text(p);
+        const auto* data = reinterpret_cast<const uint8_t*>(bytes.data());
         Input input;
-        input.points = decode_points(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(),
-                                     64);
+        if (holds_pslg_units(p))
+          input = decode_pslg(data, bytes.size(), kCdtTargetMaxPoints, kCdtTargetMaxSegments);
+        else
+          input.points = decode_points(data, bytes.size(), 64);
         out.emplace_back(origin, std::move(input));
       }
     } catch (const InputError& e) {
@@ -353,6 +376,18 @@ std::string readable_unit(const std::vector<uint8_t>& bytes, const std::string& 
   return "# " + origin + "\n# " + std::to_string(points.size()) +
          " points decoded from a fuzz unit of " + std::to_string(bytes.size()) +
          " bytes; every coordinate reads back to the same double\n" + node_text(points);
+}
+
+std::string readable_pslg_unit(const std::vector<uint8_t>& bytes, const std::string& origin,
+                               std::size_t max_points, std::size_t max_segments) {
+  Input input = decode_pslg(bytes.data(), bytes.size(), max_points, max_segments);
+  return input_file_text({origin, std::to_string(input.points.size()) + " points, " +
+                                      std::to_string(input.segments.size()) + " segments and " +
+                                      std::to_string(input.holes.size()) +
+                                      " holes decoded from a fuzz unit of " +
+                                      std::to_string(bytes.size()) +
+                                      " bytes; every coordinate reads back to the same double"},
+                         Input{input.points, input.segments, input.holes});
 }
 
 std::filesystem::path save_atomically(const std::filesystem::path& dir, const std::string& name,
@@ -419,6 +454,19 @@ CampaignResult run_campaign(const CampaignOptions& options) {
     if (!find_family(name))
       throw std::invalid_argument("no family named '" + name + "' (see `circumspect gen --list`)");
 
+  // PSLG families only when some subject reads segments (a dt subject would learn nothing new
+  // from them: it ignores the segments).
+  auto applies = [&](std::size_t subject, const std::string& family) {
+    return family_applies(*find_family(family), subjects[subject].impl->expect);
+  };
+  std::erase_if(family_names, [&](const std::string& name) {
+    for (std::size_t s = 0; s < subjects.size(); ++s)
+      if (applies(s, name)) return false;
+    if (!options.families.empty())
+      result.warnings.push_back("family " + name + " not run: no subject reads segments");
+    return true;
+  });
+
   // The cases: corpus files first, then every family size by size, so that a time budget that
   // runs out has covered every family at the small sizes (where failures shrink fastest).
   std::vector<Case> cases;
@@ -431,11 +479,14 @@ CampaignResult run_campaign(const CampaignOptions& options) {
   for (const std::string& name : family_names) result.rows.push_back(name);
   const std::vector<std::size_t>& sizes = options.sizes.empty() ? kDefaultSizes : options.sizes;
   for (std::size_t n : sizes)
-    for (const std::string& name : family_names)
+    for (const std::string& name : family_names) {
+      bool pslg = find_family(name)->pslg;
+      if (pslg && options.sizes.empty() && n > kDefaultPslgSizeLimit) continue;
       for (uint64_t seed = 1; seed <= seeds_for(n); ++seed)
         cases.push_back(Case{{name, name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed),
                               name, n, seed},
-                             {}, false, 0});
+                             {}, false, 0, pslg});
+    }
   if (options.shards > 1) {
     std::vector<Case> mine;
     for (std::size_t i = options.shard; i < cases.size(); i += options.shards)
@@ -450,11 +501,18 @@ CampaignResult run_campaign(const CampaignOptions& options) {
     return result.cells[r * subjects.size() + subject];
   };
 
+  // Whether a subject runs a case: every subject runs the corpus and the point families.
+  auto runs = [&](std::size_t subject, const Case& k) {
+    return !k.pslg || applies(subject, k.origin.family);
+  };
+  // Cells of a row that a subject does not run stay empty ("-" in the matrix).
+
   unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   result.jobs = jobs;
   ChildPool pool(jobs, options.limits);
   Progress progress;
-  progress.total = cases.size() * subjects.size();
+  for (const Case& k : cases)
+    for (std::size_t s = 0; s < subjects.size(); ++s) progress.total += runs(s, k);
   auto report = [&](std::string doing) {
     if (!options.progress) return;
     progress.elapsed = now_seconds() - start;
@@ -599,6 +657,10 @@ CampaignResult run_campaign(const CampaignOptions& options) {
     ChildPool hunters(jobs, options.limits);
     std::vector<std::vector<Input>> batches;
     std::vector<std::vector<std::string>> labels;
+    std::vector<std::string> names_here;
+    for (const std::string& name : family_names)
+      if (family_applies(*find_family(name), subject.impl->expect)) names_here.push_back(name);
+    if (names_here.empty()) return std::nullopt;
     std::size_t family = 0, n = 4;
     uint64_t seed = 1001;
     std::optional<std::pair<std::string, Input>> found;
@@ -608,10 +670,10 @@ CampaignResult run_campaign(const CampaignOptions& options) {
         std::vector<Input> inputs;
         std::vector<std::string> names;
         for (std::size_t i = 0; i < kBatch; ++i) {
-          const std::string& name = family_names[family];
+          const std::string& name = names_here[family];
           inputs.push_back(find_family(name)->generate(n, seed));
           names.push_back(name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed));
-          if (++family == family_names.size()) {
+          if (++family == names_here.size()) {
             family = 0;
             if (++n > 24) {
               n = 4;
@@ -732,7 +794,11 @@ CampaignResult run_campaign(const CampaignOptions& options) {
   auto flush = [&] {
     if (batch.empty()) return;
     for (std::size_t s = 0; s < subjects.size(); ++s) {
-      submit(s, batch);
+      std::vector<std::size_t> mine;
+      for (std::size_t c : batch)
+        if (runs(s, cases[c])) mine.push_back(c);
+      if (mine.empty()) continue;
+      submit(s, std::move(mine));
       while (pool.next(tag, child, false)) take(tag, child);
     }
     batch.clear();
@@ -745,9 +811,15 @@ CampaignResult run_campaign(const CampaignOptions& options) {
   };
   for (std::size_t c = 0; c < cases.size(); ++c) {
     Case& k = cases[c];
+    std::size_t subjects_running = 0;
+    for (std::size_t s = 0; s < subjects.size(); ++s) subjects_running += runs(s, k);
+    auto not_run = [&] {
+      for (std::size_t s = 0; s < subjects.size(); ++s) cell_of(s, k.origin.row).not_run += runs(s, k);
+      result.cases_not_run += subjects_running;
+    };
+    if (subjects_running == 0) continue;
     if (now_seconds() > deadline) {
-      for (std::size_t s = 0; s < subjects.size(); ++s) ++cell_of(s, k.origin.row).not_run;
-      result.cases_not_run += subjects.size();
+      not_run();
       continue;
     }
     // A large case is started only if it could run to its time limit and be shrunk before the
@@ -756,15 +828,14 @@ CampaignResult run_campaign(const CampaignOptions& options) {
                      (options.shrink ? options.shrink_seconds : 0);
     std::size_t points = k.generated ? k.input.points.size() : k.origin.n;
     if (points > kBatchPoints && deadline - now_seconds() < reserve) {
-      for (std::size_t s = 0; s < subjects.size(); ++s) ++cell_of(s, k.origin.row).not_run;
-      result.cases_not_run += subjects.size();
+      not_run();
       continue;
     }
     if (!k.generated) {
       k.input = find_family(k.origin.family)->generate(k.origin.n, k.origin.seed);
       k.generated = true;
     }
-    k.pending = subjects.size();
+    k.pending = subjects_running;
     bool small = k.input.points.size() <= kBatchPoints;
     if (small) batch.push_back(c);
     if (!small || batch.size() == kBatchCases) flush();

@@ -15,6 +15,8 @@
 
 #include "core/options.h"
 #include "core/types.h"
+#include "fuzz/generators.h"
+#include "fuzz/decode.h"
 #include "fuzz/sandbox.h"
 #include "properties/check.h"
 #include "registry/registry.h"
@@ -66,10 +68,19 @@ struct CaseOrigin {
   uint64_t seed = 0;
 };
 
+// Whether the campaign runs a family for a subject whose meshes claim `expect`
+// (Implementation::expect): the point families for every subject, the PSLG families only for
+// those that read segments ("cdt", "quality"; a "dt" subject ignores them, so they would tell
+// nothing new).
+bool family_applies(const Family& family, std::string_view expect);
+
+
 // Every input of the corpus: the readable files (.node, .poly, .off, .json; a .node beside an
-// .ele of the same base is a mesh and is skipped) and the binary libFuzzer units of the point
-// targets (decoded with decode_points, at most 64 points). corpus/fuzz_io holds reader inputs,
-// not point sets, and is skipped. Sorted by path; unreadable files are reported through `warn`.
+// .ele of the same base is a mesh and is skipped) and the binary libFuzzer units of the targets:
+// in a directory fuzz_cdt* decoded as PSLGs (decode_pslg, at most kCdtTargetMaxPoints points and
+// kCdtTargetMaxSegments segments), elsewhere as point sets (decode_points, at most 64 points).
+// corpus/fuzz_io holds reader inputs, not point sets, and is skipped. Sorted by path;
+// unreadable files are reported through `warn`.
 std::vector<std::pair<CaseOrigin, Input>> corpus_inputs(
     const std::vector<std::filesystem::path>& roots,
     const std::function<void(const std::string&)>& warn);
@@ -78,6 +89,11 @@ std::vector<std::pair<CaseOrigin, Input>> corpus_inputs(
 // header naming its origin; decode_points of the text gives the same points bit for bit.
 std::string readable_unit(const std::vector<uint8_t>& bytes, const std::string& origin,
                           std::size_t max_points = 64);
+// The same for a unit of the constrained targets: a .poly text (decode_pslg, as the campaign
+// reads fuzz_cdt* units); decode_pslg of the text gives the same PSLG bit for bit.
+std::string readable_pslg_unit(const std::vector<uint8_t>& bytes, const std::string& origin,
+                               std::size_t max_points = kCdtTargetMaxPoints,
+                               std::size_t max_segments = kCdtTargetMaxSegments);
 
 struct Progress {
   std::size_t done = 0, total = 0, failures = 0, findings = 0;
@@ -90,8 +106,10 @@ struct CampaignOptions {
   std::vector<Implementation> extra;  // subjects not in the registry, after those named
   Kernel kernel = Kernel::robust;
   std::vector<std::filesystem::path> corpus;  // directories or files; empty = none
-  std::vector<std::string> families;          // empty = every family
-  std::vector<std::size_t> sizes;             // empty = the default ladder (3 … 10^5)
+  std::vector<std::string> families;          // empty = every family (PSLG families only for
+                                              // subjects that read segments: family_applies)
+  std::vector<std::size_t> sizes;             // empty = the default ladder (3 … 10^5; PSLG
+                                              // families up to 10^4)
   double seconds = 150;                       // the whole run, shrinking included
   Limits limits;                              // per case
   unsigned jobs = 0;                          // children at once; 0 = hardware threads

@@ -1,5 +1,6 @@
 #include "fuzz/decode.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -102,7 +103,69 @@ std::vector<Point> decode_text(const uint8_t* data, std::size_t size, std::size_
   }
 }
 
+Input decode_pslg_text(const uint8_t* data, std::size_t size, std::size_t max_points,
+                       std::size_t max_segments) {
+  std::string_view text(reinterpret_cast<const char*>(data), size);
+  Input input;
+  try {
+    input = parse_poly_text(text, "fuzz-input.poly");
+  } catch (const InputError&) {
+    try {
+      input = parse_node_text(text, "fuzz-input.node");
+    } catch (const InputError&) {
+      return {};
+    }
+  }
+  if (input.points.size() > max_points) input.points.resize(max_points);
+  std::erase_if(input.segments, [&](const Segment& s) {
+    return s[0] >= input.points.size() || s[1] >= input.points.size();
+  });
+  if (input.segments.size() > max_segments) input.segments.resize(max_segments);
+  if (input.holes.size() > kMaxHoles) input.holes.resize(kMaxHoles);
+  return input;
+}
+
+// The seed of a hole of odd kind: the centroid of three points, each coordinate a third of each
+// summand (so it stays finite for every finite input).
+Point centroid(const Point& a, const Point& b, const Point& c) {
+  return {a.x / 3 + b.x / 3 + c.x / 3, a.y / 3 + b.y / 3 + c.y / 3};
+}
+
 }  // namespace
+
+Input decode_pslg(const uint8_t* data, std::size_t size, std::size_t max_points,
+                  std::size_t max_segments) {
+  if (size > 0 && data[0] == '#') return decode_pslg_text(data, size, max_points, max_segments);
+  ByteReader header(data, size);
+  std::size_t segments = std::min<std::size_t>(header.u8(), max_segments);
+  std::size_t holes = header.u8() % (kMaxHoles + 1);
+  std::size_t rest = size > kPslgHeaderBytes ? size - kPslgHeaderBytes : 0;
+  std::size_t block = std::min<std::size_t>(header.u16(), rest);
+  Input input;
+  input.points = decode_points(data + kPslgHeaderBytes, block, max_points);
+  ByteReader in(data + kPslgHeaderBytes + block, rest - block);
+  const std::size_t n = input.points.size();
+  for (std::size_t k = 0; k < segments && n > 0; ++k) {
+    uint32_t a = in.u16() % n, b = in.u16() % n;
+    input.segments.push_back({a, b});
+  }
+  for (std::size_t k = 0; k < holes; ++k) {
+    if (in.u8() % 2 == 0) {
+      double x = std::bit_cast<double>(in.u64()), y = std::bit_cast<double>(in.u64());
+      input.holes.push_back({std::isfinite(x) ? x : 0.0, std::isfinite(y) ? y : 0.0});
+    } else if (n > 0) {
+      const auto& p = input.points;
+      std::size_t a = in.u8() % n, b = in.u8() % n, c = in.u8() % n;  // read in this order
+      input.holes.push_back(centroid(p[a], p[b], p[c]));
+    } else {
+      input.holes.push_back({0, 0});
+    }
+  }
+  // No points, no domain: holes would mean nothing, and a .poly without vertices takes them
+  // from a sibling .node, so its text could not carry them back.
+  if (n == 0) input.holes.clear();
+  return input;
+}
 
 std::vector<Point> decode_points(const uint8_t* data, std::size_t size, std::size_t max_points) {
   if (size > 0 && data[0] == '#') return decode_text(data, size, max_points);
@@ -134,6 +197,12 @@ std::string describe_points(const std::vector<Point>& points) {
 void report_finding(const std::string& what, const std::vector<Point>& points) {
   std::fprintf(stderr, "FINDING: %s\n# as a .node file:\n%zu 2 0 0\n%s", what.c_str(),
                points.size(), describe_points(points).c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+void report_pslg_finding(const std::string& what, const Input& input) {
+  std::fprintf(stderr, "FINDING: %s\n# as a .poly file:\n%s", what.c_str(), poly_text(input).c_str());
   std::fflush(stderr);
   std::abort();
 }

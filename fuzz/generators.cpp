@@ -5,24 +5,13 @@
 #include <numeric>
 #include <random>
 
+#include "fuzz/pslg_families.h"
+#include "fuzz/random_stream.h"
+
 namespace circumspect::fuzz {
 namespace {
 
-// The random stream of every family; doubles from its bits (see the header).
-class Stream {
- public:
-  explicit Stream(uint64_t seed) : rng_(seed) {}
-  double unit() { return double(rng_() >> 11) * 0x1p-53; }  // [0, 1), 53 random bits
-  uint64_t below(uint64_t n) { return n == 0 ? 0 : rng_() % n; }
-  int64_t between(int64_t lo, int64_t hi) { return lo + int64_t(below(uint64_t(hi - lo + 1))); }
-  template <class T>
-  void shuffle(std::vector<T>& v) {
-    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
-  }
-
- private:
-  std::mt19937_64 rng_;
-};
+using detail::Stream;
 
 Input of_points(std::vector<Point> points) {
   Input in;
@@ -273,7 +262,8 @@ std::vector<Point> lattice_circle(int64_t r) {
 }
 
 const std::vector<Family>& families() {
-  static const std::vector<Family> all = {
+  static const std::vector<Family> all = [] {
+    std::vector<Family> out = {
       {"uniform", "uniform random in [0,1)^2", uniform},
       {"grid", "integer grid, shuffled", grid},
       {"grid-rotated", "integer grid under the exact lattice rotation (3/5, 4/5), times 5", grid_rotated},
@@ -296,7 +286,10 @@ const std::vector<Family>& families() {
       {"clusters", "tight clusters of points a few ulps apart", clusters},
       {"convex", "integer points of the parabola y = x^2 (convex position)", convex},
       {"mixture", "grid, rounded lattice circle, exact lines and uniform points together", mixture},
-  };
+    };
+    for (const Family& f : detail::pslg_families()) out.push_back(f);
+    return out;
+  }();
   return all;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Seeded generators of inputs, by family: shared by `circumspect gen`, the tests, the benchmarks
-// and (later) the campaign. Random uniform input almost never breaks a triangulator; structure
+// and the campaign. Random uniform input almost never breaks a triangulator; structure
 // does, so most families are degenerate on purpose, with their degeneracy exact in doubles.
 //
 // Deterministic: the same (family, n, seed) gives the same points on every run and machine (the
@@ -20,9 +20,14 @@ struct Family {
   std::string_view name;
   std::string_view description;
   Input (*generate)(std::size_t n, uint64_t seed);
+  // A planar straight-line graph (segments, maybe hole seeds), named "pslg-…"; the others are
+  // point sets. Every family gives exactly n points (except lattice-circle and nested-circles,
+  // which have at most as many as their circles hold) and only valid segment indices; a PSLG
+  // family's hole seeds are exactly inside their holes, on no segment.
+  bool pslg = false;
 };
 
-// Every family, in a fixed order.
+// Every family, in a fixed order: the point sets, then the PSLGs.
 const std::vector<Family>& families();
 
 // nullptr when there is no such family.

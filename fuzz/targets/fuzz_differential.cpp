@@ -12,6 +12,7 @@
 
 #include "fuzz/decode.h"
 #include "properties/check.h"
+#include "fuzz/targets/target_support.h"
 #include "registry/registry.h"
 
 namespace {
@@ -41,12 +42,6 @@ const Subjects& subjects() {
   return s;
 }
 
-std::string describe(const std::vector<properties::Violation>& violations) {
-  std::string out = std::to_string(violations.size()) + " violation(s)";
-  for (std::size_t i = 0; i < violations.size() && i < 5; ++i)
-    out += "; " + violations[i].property + ": " + violations[i].reason;
-  return out;
-}
 
 // The mesh of one implementation, certified by the dt check; any failure is a finding.
 Mesh certified_mesh(const Implementation& impl, const Input& input) {
@@ -56,7 +51,7 @@ Mesh certified_mesh(const Implementation& impl, const Input& input) {
     Mesh mesh = impl.triangulate(input, options);
     properties::Report report = properties::check(input, mesh, properties::Expect{});
     if (!report.ok())
-      fuzz::report_finding(impl.name + " fails the dt check: " + describe(report.violations),
+      fuzz::report_finding(impl.name + " fails the dt check: " + fuzz::describe_violations(report.violations),
                            input.points);
     return mesh;
   } catch (const std::exception& e) {
@@ -84,7 +79,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                            input.points);
     }
     if (!differences.empty())
-      fuzz::report_finding(impl->name + " and cgal differ: " + describe(differences),
+      fuzz::report_finding(impl->name + " and cgal differ: " + fuzz::describe_violations(differences),
                            input.points);
   }
   return 0;

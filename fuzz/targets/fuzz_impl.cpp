@@ -12,6 +12,7 @@
 
 #include "fuzz/decode.h"
 #include "properties/check.h"
+#include "fuzz/targets/target_support.h"
 #include "registry/registry.h"
 
 #ifndef CIRCUMSPECT_FUZZ_IMPL
@@ -24,31 +25,11 @@ using namespace circumspect;
 
 constexpr std::size_t kMaxPoints = 64;  // small inputs keep executions fast and findings short
 
-const Implementation& implementation_under_test() {
-  static const Implementation* impl = [] {
-    const Implementation* found = find_implementation(CIRCUMSPECT_FUZZ_IMPL);
-    if (found == nullptr) {
-      // A build misconfiguration, not an input's fault: stop before any input runs.
-      std::fprintf(stderr, "fuzz_impl: no implementation named %s\n", CIRCUMSPECT_FUZZ_IMPL);
-      std::abort();
-    }
-    return found;
-  }();
-  return *impl;
-}
-
-// "PROPERTY: reason" for the first few violations, and how many there were.
-std::string describe(const properties::Report& report) {
-  std::string out = std::to_string(report.violations.size()) + " violation(s)";
-  for (std::size_t i = 0; i < report.violations.size() && i < 5; ++i)
-    out += "; " + report.violations[i].property + ": " + report.violations[i].reason;
-  return out;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const Implementation& impl = implementation_under_test();
+  static const Implementation& impl =
+      fuzz::registered_or_abort("fuzz_impl", CIRCUMSPECT_FUZZ_IMPL);
   Input input;
   input.points = fuzz::decode_points(data, size, kMaxPoints);
   Options options;
@@ -67,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                          input.points);
   }
   if (!report.ok())
-    fuzz::report_finding(impl.name + " (robust) fails the dt check: " + describe(report),
+    fuzz::report_finding(impl.name + " (robust) fails the dt check: " + fuzz::describe_violations(report.violations),
                          input.points);
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "fuzz/decode.h"
 #include "fuzz/generators.h"
 #include "fuzz/mutator.h"
+#include "fuzz/pslg_mutator.h"
 #include "fuzz/report.h"
 #include "oracle/exact.h"
 
@@ -257,6 +259,32 @@ TEST_CASE("campaign: corpus files are read as the targets read them", "[campaign
   fs::remove_all(dir);
 }
 
+TEST_CASE("campaign: a constrained target's unit reads back from its .poly text", "[campaign]") {
+  std::mt19937_64 rng(5);
+  int with_segments = 0;
+  for (int k = 0; k < 200; ++k) {
+    std::vector<uint8_t> unit(16 + rng() % 300);
+    for (auto& b : unit) b = static_cast<uint8_t>(rng());
+    const Input in = decode_pslg(unit.data(), unit.size(), kCdtTargetMaxPoints,
+                                 kCdtTargetMaxSegments);
+    const std::string text = readable_pslg_unit(unit, "unit " + std::to_string(k));
+    const Input back = decode_pslg(reinterpret_cast<const uint8_t*>(text.data()), text.size(),
+                                   kCdtTargetMaxPoints, kCdtTargetMaxSegments);
+    INFO(text);
+    REQUIRE(back.points.size() == in.points.size());
+    for (std::size_t i = 0; i < in.points.size(); ++i) {
+      CHECK(std::bit_cast<uint64_t>(back.points[i].x) == std::bit_cast<uint64_t>(in.points[i].x));
+      CHECK(std::bit_cast<uint64_t>(back.points[i].y) == std::bit_cast<uint64_t>(in.points[i].y));
+    }
+    CHECK(back.segments == in.segments);
+    REQUIRE(back.holes.size() == in.holes.size());
+    for (std::size_t i = 0; i < in.holes.size(); ++i)
+      CHECK(std::bit_cast<uint64_t>(back.holes[i].x) == std::bit_cast<uint64_t>(in.holes[i].x));
+    if (!in.segments.empty()) ++with_segments;
+  }
+  CHECK(with_segments > 50);
+}
+
 TEST_CASE("campaign: the shrunk Qhull findings in corpus/findings still fail", "[campaign]") {
   // Found by `circumspect run --impl qhull`: 4 rounded points near a circle that Qhull
   // triangulates with a non-Delaunay edge, and 3 points a few ulps from collinear on which it
@@ -312,4 +340,73 @@ TEST_CASE("campaign: a finding that stays large is looked for elsewhere, smaller
   CHECK_THAT(campaign_json(r), Catch::Contains("\"hunted\": \"lattice-circle"));
   CHECK_THAT(matrix_text(r), Catch::Contains("FINDING 1: picky: threw — picky"));
   CHECK_THAT(matrix_text(r), Catch::Contains("(a smaller instance: lattice-circle"));
+}
+
+TEST_CASE("campaign: PSLG families run for subjects that read segments only", "[campaign]") {
+  for (const Family& f : families()) {
+    INFO(f.name);
+    CHECK(family_applies(f, "dt") == !f.pslg);
+    CHECK(family_applies(f, "cdt"));
+    CHECK(family_applies(f, "quality"));
+  }
+  // With no time at all every case is counted as not run, by the subjects that would run it:
+  // the whole default ladder for a point family, up to 10^4 points for a PSLG family.
+  CampaignOptions o;
+  o.impls = {"dnc", "cgal-cdt"};
+  o.families = {"grid", "pslg-crack"};
+  o.seconds = 0;
+  o.jobs = 1;
+  CampaignResult none = run_campaign(o);
+  CHECK(none.cases_run == 0);
+  const std::size_t point_ladder = 10 * 4 + 3 * 2 + 2, pslg_ladder = 10 * 4 + 3 * 2 + 1;
+  CHECK(none.cell("dnc", "grid").not_run == point_ladder);
+  CHECK(none.cell("cgal-cdt", "grid").not_run == point_ladder);
+  CHECK(none.cell("cgal-cdt", "pslg-crack").not_run == pslg_ladder);
+  CHECK(none.cell("dnc", "pslg-crack").not_run == 0);
+  CHECK(none.cases_not_run == 2 * point_ladder + pslg_ladder);
+
+  // Run: the dt subject's PSLG cell stays empty, the cdt subject's has every seed.
+  o.sizes = {8};
+  o.seconds = 60;
+  o.jobs = 2;
+  CampaignResult r = run_campaign(o);
+  INFO(matrix_text(r));
+  const Cell& skipped = r.cell("dnc", "pslg-crack");
+  CHECK(skipped.passed + skipped.failed + skipped.not_run == 0);
+  const Cell& ran = r.cell("cgal-cdt", "pslg-crack");
+  CHECK(ran.passed + ran.failed == 4);
+  CHECK(r.cell("dnc", "grid").passed == 4);
+  CHECK(r.cases_run == 4 + 4 + 4);
+
+  // Only dt subjects: the PSLG family is no row at all, and the run says why.
+  o.impls = {"dnc"};
+  CampaignResult dt_only = run_campaign(o);
+  CHECK(std::find(dt_only.rows.begin(), dt_only.rows.end(), "pslg-crack") == dt_only.rows.end());
+  CHECK(std::any_of(dt_only.warnings.begin(), dt_only.warnings.end(), [](const std::string& w) {
+    return w.find("pslg-crack not run") != std::string::npos;
+  }));
+}
+
+TEST_CASE("campaign: the constrained targets' units are read as PSLGs", "[campaign]") {
+  fs::path dir = scratch("pslg-corpus");
+  fs::create_directories(dir / "fuzz_cdt");
+  fs::create_directories(dir / "fuzz_dnc");
+  Input pslg{{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {-0.0, 0x1p-1074}},
+             {{0, 1}, {1, 2}, {2, 3}, {3, 0}},
+             {{2, 2}}};
+  std::vector<uint8_t> unit = encode_pslg(pslg);
+  for (const char* target : {"fuzz_cdt", "fuzz_dnc"})
+    std::ofstream(dir / target / "unit", std::ios::binary)
+        .write(reinterpret_cast<const char*>(unit.data()), static_cast<std::streamsize>(unit.size()));
+  auto inputs = corpus_inputs({dir}, {});
+  REQUIRE(inputs.size() == 2);
+  const Input& as_pslg = inputs[0].second;  // corpus/fuzz_cdt sorts first
+  REQUIRE(as_pslg.points.size() == 5);
+  CHECK(std::bit_cast<uint64_t>(as_pslg.points[4].x) == std::bit_cast<uint64_t>(-0.0));
+  CHECK(as_pslg.points[4].y == 0x1p-1074);
+  CHECK(as_pslg.segments == pslg.segments);
+  CHECK(as_pslg.holes == pslg.holes);
+  // The same bytes in a point target's directory are a point set (and not the same one).
+  CHECK(inputs[1].second.segments.empty());
+  fs::remove_all(dir);
 }

@@ -102,3 +102,237 @@ TEST_CASE("decode_points: any bytes give finite points; '#' text is a .node", "[
   std::string broken = "# not a node file\nxyz\n";
   CHECK(fuzz::decode_points(reinterpret_cast<const uint8_t*>(broken.data()), broken.size(), 16).empty());
 }
+
+// --- PSLG families ------------------------------------------------------------------------
+// Checked here with code of their own: brute force over pairs, every sign from the oracle.
+namespace {
+
+bool within_box(const Point& a, const Point& b, const Point& p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+// p strictly inside segment ab (not an endpoint), exactly.
+bool inside_segment(const Point& a, const Point& b, const Point& p) {
+  return p != a && p != b && within_box(a, b, p) && oracle::orient2d(a, b, p) == 0;
+}
+
+bool properly_cross(const Point& a, const Point& b, const Point& c, const Point& d) {
+  return oracle::orient2d(a, b, c) * oracle::orient2d(a, b, d) < 0 &&
+         oracle::orient2d(c, d, a) * oracle::orient2d(c, d, b) < 0;
+}
+
+using Pair = std::pair<Point, Point>;
+std::vector<Pair> segments_of(const Input& in) {
+  std::vector<Pair> out;
+  for (const Segment& s : in.segments) out.push_back({in.points[s[0]], in.points[s[1]]});
+  return out;
+}
+
+std::size_t proper_crossings(const Input& in) {
+  auto s = segments_of(in);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j)
+      count += properly_cross(s[i].first, s[i].second, s[j].first, s[j].second);
+  return count;
+}
+
+// Pairs of segments that share a point other than a common endpoint, or a point of the input
+// inside a segment: what a clean PSLG has none of.
+std::size_t contacts(const Input& in) {
+  auto s = segments_of(in);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto& [a, b] = s[i];
+    for (const Point& p : in.points) count += inside_segment(a, b, p);
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      const auto& [c, d] = s[j];
+      bool same = (a == c && b == d) || (a == d && b == c);
+      count += same || properly_cross(a, b, c, d);
+    }
+  }
+  return count;  // an endpoint inside another segment is counted by the point loop
+}
+
+std::size_t points_inside_segments(const Input& in) {
+  std::size_t count = 0;
+  for (const auto& [a, b] : segments_of(in))
+    for (const Point& p : in.points) count += inside_segment(a, b, p);
+  return count;
+}
+
+// How many segments the ray from p to +x crosses (half-open in y, exact): the parity of
+// boundaries around p.
+std::size_t ray_crossings(const Input& in, const Point& p) {
+  std::size_t count = 0;
+  for (auto [a, b] : segments_of(in)) {
+    if ((a.y > p.y) == (b.y > p.y)) continue;
+    if (a.y > b.y) std::swap(a, b);
+    count += oracle::orient2d(a, b, p) > 0;  // p left of the upward edge: the ray crosses it
+  }
+  return count;
+}
+
+const char* const kCleanFamilies[] = {"pslg-random-segments", "pslg-points-segments",
+                                      "pslg-polygon-holes", "pslg-crack", "pslg-star-polygon"};
+
+}  // namespace
+
+TEST_CASE("PSLG families: marked, valid indices, hole seeds on nothing", "[fuzz][generators]") {
+  std::size_t pslg = 0;
+  for (const auto& family : fuzz::families()) {
+    INFO(family.name);
+    CHECK(family.pslg == (family.name.rfind("pslg-", 0) == 0));
+    if (!family.pslg) {
+      CHECK(family.generate(50, 1).segments.empty());
+      continue;
+    }
+    ++pslg;
+    for (std::size_t n : {0, 1, 2, 3, 4, 7, 12, 31, 100, 1000}) {
+      for (uint64_t seed : {1, 2}) {
+        Input in = family.generate(n, seed);
+        INFO("n = " << n << ", seed " << seed);
+        REQUIRE(in.points.size() == n);
+        for (const Segment& s : in.segments) REQUIRE((s[0] < n && s[1] < n));
+        if (n >= 12) CHECK_FALSE(in.segments.empty());
+        for (const Point& h : in.holes) {
+          CHECK((std::isfinite(h.x) && std::isfinite(h.y)));
+          CHECK(std::find(in.points.begin(), in.points.end(), h) == in.points.end());
+          for (const auto& [a, b] : segments_of(in)) CHECK_FALSE((within_box(a, b, h) && oracle::orient2d(a, b, h) == 0));
+        }
+        Input again = family.generate(n, seed);
+        CHECK(again.points == in.points);
+        CHECK(again.segments == in.segments);
+        CHECK(again.holes == in.holes);
+      }
+    }
+    CHECK(family.generate(100, 1).segments != family.generate(100, 2).segments);
+  }
+  CHECK(pslg >= 11);
+}
+
+TEST_CASE("PSLG families: the clean ones meet only at shared endpoints", "[fuzz][generators]") {
+  for (const char* name : kCleanFamilies)
+    for (std::size_t n : {10, 100, 1000}) {
+      Input in = make(name, n, 3);
+      INFO(name << " n = " << n);
+      CHECK(contacts(in) == 0);
+    }
+  // The matching is a matching: no point is the end of two segments.
+  Input matched = make("pslg-random-segments", 1000, 4);
+  std::vector<int> degree(matched.points.size(), 0);
+  for (const Segment& s : matched.segments) CHECK(++degree[s[0]] + ++degree[s[1]] == 2);
+  CHECK(matched.segments.size() > 100);
+}
+
+TEST_CASE("PSLG families: crossings, points on segments, overlaps where claimed",
+          "[fuzz][generators]") {
+  for (std::size_t n : {8, 40, 400}) {
+    INFO("n = " << n);
+    CHECK(proper_crossings(make("pslg-crossing-stars", n, 5)) > 0);
+    CHECK(points_inside_segments(make("pslg-through-vertices", n, 5)) > 0);
+    if (n >= 40) CHECK(points_inside_segments(make("pslg-grid-segments", n, 5)) > 0);
+    CHECK(points_inside_segments(make("pslg-collinear-overlap", n, 5)) > 0);
+    // The lattice families cross only at input vertices: no Steiner point is needed.
+    CHECK(proper_crossings(make("pslg-through-vertices", n, 5)) == 0);
+    CHECK(proper_crossings(make("pslg-collinear-overlap", n, 5)) == 0);
+  }
+  Input grid = make("pslg-grid-segments", 400, 5);
+  for (const auto& [a, b] : segments_of(grid)) CHECK((a.x == b.x || a.y == b.y));
+  for (const auto& [a, b] : segments_of(grid))
+    for (const auto& [c, d] : segments_of(grid))
+      if (properly_cross(a, b, c, d)) {
+        // Axis-parallel lattice segments cross at a lattice point, which is one of the points.
+        Point at = a.x == b.x ? Point{a.x, c.y} : Point{c.x, a.y};
+        CHECK(std::find(grid.points.begin(), grid.points.end(), at) != grid.points.end());
+      }
+  // Collinear overlap: two segments on one line sharing more than a point.
+  Input overlap = make("pslg-collinear-overlap", 200, 6);
+  std::size_t overlapping = 0;
+  auto s = segments_of(overlap);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      auto [a, b] = s[i];
+      auto [c, d] = s[j];
+      if (a == b || c == d || oracle::orient2d(a, b, c) != 0 || oracle::orient2d(a, b, d) != 0) continue;
+      overlapping += inside_segment(a, b, c) || inside_segment(a, b, d) || inside_segment(c, d, a) ||
+                     (a == c && b == d) || (a == d && b == c);
+    }
+  CHECK(overlapping > 0);
+}
+
+TEST_CASE("PSLG families: near-crossings on both sides, shallow bundles", "[fuzz][generators]") {
+  // An end within 1e-12 of another segment, strictly on either side, decided exactly.
+  Input near = make("pslg-near-crossing", 300, 7);
+  std::size_t left = 0, right = 0;
+  for (const auto& [a, b] : segments_of(near))
+    for (const Segment& t : near.segments)
+      for (uint32_t e : t) {
+        const Point& p = near.points[e];
+        double len = std::hypot(b.x - a.x, b.y - a.y);
+        double distance = std::fabs((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / len;
+        if (len == 0 || distance > 1e-12 || !within_box(a, b, p) || p == a || p == b) continue;
+        int side = oracle::orient2d(a, b, p);
+        left += side > 0;
+        right += side < 0;
+      }
+  CHECK(left > 0);
+  CHECK(right > 0);
+  CHECK(proper_crossings(near) > 0);  // the ends past the segment cross it
+
+  Input bundle = make("pslg-nearly-parallel", 300, 7);
+  CHECK(proper_crossings(bundle) > 0);
+  std::size_t shallow = 0;
+  for (const auto& [a, b] : segments_of(bundle))
+    for (const auto& [c, d] : segments_of(bundle)) {
+      double cross = (b.x - a.x) * (d.y - c.y) - (b.y - a.y) * (d.x - c.x);
+      double norms = std::hypot(b.x - a.x, b.y - a.y) * std::hypot(d.x - c.x, d.y - c.y);
+      shallow += properly_cross(a, b, c, d) && std::fabs(cross) < 1e-12 * norms;
+    }
+  CHECK(shallow > 0);
+}
+
+TEST_CASE("PSLG families: holes inside their polygons; a simple star polygon", "[fuzz][generators]") {
+  for (std::size_t n : {7, 16, 100, 1000}) {
+    Input in = make("pslg-polygon-holes", n, 8);
+    INFO("n = " << n);
+    REQUIRE_FALSE(in.holes.empty());
+    // The outer boundary is the square around every point (an axis-parallel box: exact
+    // comparisons). Inside it, an even number of boundary crossings to the right means inside
+    // a hole, an odd number in the domain.
+    double side = 0;
+    for (const Point& p : in.points) side = std::max({side, p.x, p.y});
+    auto in_square = [&](const Point& p) { return 0 < p.x && p.x < side && 0 < p.y && p.y < side; };
+    for (const Point& h : in.holes) {
+      CHECK(in_square(h));
+      CHECK(ray_crossings(in, h) % 2 == 0);
+    }
+    // Every other point is in the domain, or on a boundary.
+    for (const Point& p : in.points) {
+      bool on_boundary = false;
+      for (const auto& [a, b] : segments_of(in)) on_boundary = on_boundary || p == a || p == b;
+      if (!on_boundary) CHECK(ray_crossings(in, p) % 2 == 1);
+    }
+  }
+  for (std::size_t n : {3, 4, 10, 1000}) {
+    Input star = make("pslg-star-polygon", n, 9);
+    INFO("n = " << n);
+    REQUIRE(star.segments.size() == n);
+    std::vector<int> degree(n, 0);
+    for (const Segment& s : star.segments) ++degree[s[0]], ++degree[s[1]];
+    CHECK(std::all_of(degree.begin(), degree.end(), [](int d) { return d == 2; }));
+    CHECK(contacts(star) == 0);
+    CHECK(ray_crossings(star, {0, 0}) == 1);  // the centre is inside
+  }
+}
+
+TEST_CASE("PSLG families: the benchmark's sizes generate, with their segment counts",
+          "[fuzz][generators]") {
+  Input points = make("pslg-points-segments", 100000, 1);
+  CHECK(points.points.size() == 100000);
+  CHECK(points.segments.size() >= 9000);
+  CHECK(points.segments.size() <= 10000);
+  Input star = make("pslg-star-polygon", 100000, 1);
+  CHECK(star.segments.size() == 100000);
+}

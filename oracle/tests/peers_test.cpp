@@ -49,6 +49,7 @@ bool qhull_is_reliable_on(std::string_view family) {
 
 TEST_CASE("cgal and qhull meshes of every family are certified Delaunay", "[peers]") {
   for (const auto& family : fuzz::families()) {
+    if (family.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : {10, 100, 1000, 10000}) {
       Input in = family.generate(n, 3);
       Mesh cgal = oracle::cgal_delaunay(in);
@@ -86,6 +87,7 @@ TEST_CASE("regression: Qhull's non-Delaunay mesh of ten rounded circle points is
 
 TEST_CASE("cgal meshes of every family at 10^5 points are certified Delaunay", "[peers][large]") {
   for (const auto& family : fuzz::families()) {
+    if (family.pslg) continue;  // point sets only: segments are not read here
     Input in = family.generate(100000, 4);
     require_delaunay("cgal", family, 100000, in, oracle::cgal_delaunay(in));
   }

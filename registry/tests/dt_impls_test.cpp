@@ -78,6 +78,7 @@ void conform_everywhere(const std::string& name) {
     for (Kernel k : {Kernel::robust, Kernel::exact}) conform(*impl, k, what, in, cgal);
   }
   for (const auto& family : fuzz::families()) {
+    if (family.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : kSizes) {
       Input in = family.generate(n, 11);
       std::string what = std::string(family.name) + ", n = " + std::to_string(n);

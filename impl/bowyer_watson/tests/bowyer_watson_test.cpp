@@ -246,6 +246,7 @@ TEST_CASE("duplicates reference their first copy", "[bowyer_watson]") {
 
 TEST_CASE("every family triangulates to a Delaunay triangulation", "[bowyer_watson]") {
   for (const auto& family : circumspect::fuzz::families()) {
+    if (family.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : {3u, 4u, 7u, 30u, 200u, 2000u}) {
       for (uint64_t seed : {1u, 7u}) {
         const Input in = family.generate(n, seed);

@@ -271,6 +271,7 @@ TEST_CASE("dnc: magnitudes from 2^-1074 to DBL_MAX") {
 
 TEST_CASE("dnc: every generator family, robust and exact kernels") {
   for (const auto& f : circumspect::fuzz::families()) {
+    if (f.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 13, 20, 50, 100, 257, 1000, 4000}) {
       for (uint64_t seed : {1, 7}) {
         const Input in = f.generate(n, seed);
@@ -304,6 +305,7 @@ TEST_CASE("dnc: deterministic") {
 
 TEST_CASE("dnc: the naive kernel finishes or throws, never hangs") {
   for (const auto& f : circumspect::fuzz::families()) {
+    if (f.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : {10, 100, 2000}) {
       const Input in = f.generate(n, 5);
       try {

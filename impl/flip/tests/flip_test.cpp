@@ -212,6 +212,7 @@ TEST_CASE("flip: duplicates name their first copy", "[impl][flip]") {
 
 TEST_CASE("flip: every family, every order, both queues", "[impl][flip]") {
   for (const auto& family : fuzz::families()) {
+    if (family.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : {3, 4, 10, 100, 1000, 4000}) {
       Input in = family.generate(n, 7);
       for (FlipOrder order : {FlipOrder::radial, FlipOrder::xy, FlipOrder::input}) {

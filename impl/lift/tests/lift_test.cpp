@@ -244,6 +244,7 @@ TEST_CASE("lift: cocircular points") {
 
 TEST_CASE("lift: every generator family certifies") {
   for (const auto& family : circumspect::fuzz::families()) {
+    if (family.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : {1, 3, 4, 10, 100, 1000}) {
       const Input in = family.generate(n, 7);
       for (Kernel k : {Kernel::robust, Kernel::exact}) {
@@ -277,6 +278,7 @@ TEST_CASE("lift: deterministic") {
 
 TEST_CASE("lift: the naive kernel ends, with a mesh or an error") {
   for (const auto& family : circumspect::fuzz::families()) {
+    if (family.pslg) continue;  // point sets only: segments are not read here
     const Input in = family.generate(300, 5);
     INFO(family.name);
     try {

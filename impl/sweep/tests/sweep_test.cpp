@@ -270,6 +270,7 @@ TEST_CASE("points collinear with hull edges are hull vertices", "[impl][sweep]")
 
 TEST_CASE("every family certifies with the Robust and Exact kernels", "[impl][sweep]") {
   for (const auto& f : fuzz::families()) {
+    if (f.pslg) continue;  // point sets only: segments are not read here
     for (std::size_t n : {3, 4, 5, 7, 10, 31, 100, 300, 1000, 5000}) {
       for (Kernel k : {Kernel::robust, Kernel::exact}) {
         if (k == Kernel::exact && n > 1000) continue;
@@ -353,6 +354,7 @@ TEST_CASE("reversing the input order keeps the hull", "[impl][sweep]") {
 
 TEST_CASE("the naive kernel never hangs or crashes", "[impl][sweep]") {
   for (const auto& f : fuzz::families()) {
+    if (f.pslg) continue;  // point sets only: segments are not read here
     Input in = f.generate(2000, 5);
     INFO(f.name);
     try {

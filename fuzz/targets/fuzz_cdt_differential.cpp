@@ -1,0 +1,83 @@
+// fuzz_cdt_differential: any bytes → a PSLG of at most 48 points and 32 segments → the
+// constrained triangulator CIRCUMSPECT_FUZZ_IMPL (`cdt`) and the `cgal-cdt` peer. Our mesh must
+// pass the exact `cdt` check; when CGAL's passes too and no two segments cross, both must have
+// the same subdivision (a constrained Delaunay triangulation is unique up to cocircular
+// points). Crossings at rounded points are split where each implementation rounds or snaps the crossing,
+// a policy of its own (properties::crossing_rounded), so those meshes are certified, not
+// compared. An exception of ours is a finding; CGAL's exception, or a CGAL mesh the checkers
+// flag, skips the comparison: this target is about ours (`circumspect run --impl cgal-cdt`
+// examines the peer).
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fuzz/decode.h"
+#include "properties/check.h"
+#include "fuzz/targets/target_support.h"
+#include "registry/registry.h"
+
+#ifndef CIRCUMSPECT_FUZZ_IMPL
+#error "CIRCUMSPECT_FUZZ_IMPL names the implementation under test (fuzz/CMakeLists.txt)"
+#endif
+
+namespace {
+
+using namespace circumspect;
+
+constexpr std::size_t kMaxPoints = fuzz::kCdtTargetMaxPoints;
+constexpr std::size_t kMaxSegments = fuzz::kCdtTargetMaxSegments;
+
+void certify(const Implementation& impl, const Input& input, const Mesh& mesh) {
+  properties::Expect expect;
+  expect.kind = properties::Expectation::cdt;
+  properties::Report report;
+  try {
+    report = properties::check(input, mesh, expect);
+  } catch (const std::exception& e) {
+    fuzz::report_pslg_finding("the cdt check of " + impl.name + "'s mesh threw: " + e.what(), input);
+  }
+  if (!report.ok())
+    fuzz::report_pslg_finding(impl.name + " fails the cdt check: " + fuzz::describe_violations(report.violations),
+                              input);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const Implementation& ours = fuzz::registered_or_abort("fuzz_cdt_differential", CIRCUMSPECT_FUZZ_IMPL);
+  static const Implementation& cgal = fuzz::registered_or_abort("fuzz_cdt_differential", "cgal-cdt");
+  Input input = fuzz::decode_pslg(data, size, kMaxPoints, kMaxSegments);
+  Options options;
+  options.kernel = Kernel::robust;
+  Mesh mesh;
+  try {
+    mesh = ours.triangulate(input, options);
+  } catch (const std::exception& e) {
+    fuzz::report_pslg_finding(ours.name + " (robust) threw: " + e.what(), input);
+  }
+  certify(ours, input, mesh);
+  std::optional<Mesh> reference;
+  try {
+    reference = cgal.triangulate(input, options);
+  } catch (const std::exception&) {
+    return 0;
+  }
+  properties::Expect expect;
+  expect.kind = properties::Expectation::cdt;
+  if (properties::crossing_rounded(input) || !properties::check(input, *reference, expect).ok())
+    return 0;
+  std::vector<properties::Violation> differences;
+  try {
+    differences = properties::same_subdivision(input, mesh, *reference);
+  } catch (const std::exception& e) {
+    fuzz::report_pslg_finding("same_subdivision(" + ours.name + ", cgal-cdt) threw: " + e.what(),
+                              input);
+  }
+  if (!differences.empty())
+    fuzz::report_pslg_finding(ours.name + " and cgal-cdt differ: " + fuzz::describe_violations(differences), input);
+  return 0;
+}
