@@ -16,3 +16,7 @@ circumspect_warnings(bench_oracle)
 add_executable(bench_triangulate triangulate_bench.cpp)
 target_link_libraries(bench_triangulate PRIVATE circumspect::registry circumspect::impl_flip circumspect::properties circumspect::fuzz)
 circumspect_warnings(bench_triangulate)
+
+add_executable(bench_cdt cdt_bench.cpp)
+target_link_libraries(bench_cdt PRIVATE circumspect::registry circumspect::impl_cdt circumspect::properties circumspect::fuzz)
+circumspect_warnings(bench_cdt)

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,18 @@ int run_triangulate(const TriangulateArgs& args) {
               << "' (see `circumspect impls`)\n";
     return usage;
   }
+  // The mesh goes to OUTBASE.node/.ele/.poly: never a .poly or .ele over the input itself
+  // (`triangulate x.poly x` would replace the PSLG by the mesh's segments). OUTBASE.node over an
+  // input .node is allowed, as it always was: the mesh's first vertices are the input points in
+  // input order, so `triangulate x.node x` only adds x.ele beside it.
+  for (const char* ext : {".ele", ".poly"}) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(args.input, args.outbase + ext, ec)) {
+      std::cerr << "circumspect: " << args.outbase << ext << " is the input " << args.input
+                << "; choose another OUTBASE\n";
+      return usage;
+    }
+  }
   Input input;
   try {
     input = read_input(args.input);
@@ -34,9 +47,16 @@ int run_triangulate(const TriangulateArgs& args) {
     std::cerr << e.what() << '\n';
     return usage;
   }
+  Options options = args.options;
+  options.allow_steiner = !args.no_steiner;
+  options.warn = [](const std::string& what) { std::cerr << "warning: " << what << '\n'; };
   Mesh mesh;
   try {
-    mesh = impl->triangulate(input, args.options);
+    mesh = impl->triangulate(input, options);
+  } catch (const InputError& e) {
+    // The input is valid but asks for what the options forbid (a crossing with --no-steiner).
+    std::cerr << args.input << ": " << e.reason() << '\n';
+    return usage;
   } catch (const std::exception& e) {
     std::cerr << "circumspect: " << impl->name << " failed on " << args.input << ": " << e.what()
               << '\n';
@@ -85,6 +105,7 @@ void print_json(const properties::Report& report, unsigned index_base) {
   nlohmann::json doc = {{"ok", report.ok()},
                         {"index_base", index_base},
                         {"checked", report.checked},
+                        {"notes", report.notes},
                         {"violations", violations}};
   std::cout << doc.dump(2) << '\n';
 }
@@ -106,8 +127,12 @@ int run_check(const CheckArgs& args) {
   expect.kind = properties::parse_expectation(args.expect);
   expect.min_angle_deg = args.min_angle_deg;
   expect.max_area = args.max_area;
+  expect.keep_convex_hull = args.keep_convex_hull;
   expect.index_base = index_base;
   properties::Report report = properties::check(input, mesh, expect);
+  // How a verdict was reached (a tolerance applied at Steiner points): stderr, so that stdout
+  // stays one line per violation and the verdict last (CLI.md).
+  for (const auto& note : report.notes) std::cerr << "note: " << note << '\n';
   if (args.json) {
     print_json(report, index_base);
   } else {
@@ -451,7 +476,10 @@ int run_corpus_readable(const CorpusArgs& args) {
       bool parses = false;
       if (!bytes.empty() && bytes[0] == '#') {
         try {
-          parse_node_text(bytes, unit.string());
+          if (args.pslg)
+            parse_poly_text(bytes, unit.string());
+          else
+            parse_node_text(bytes, unit.string());
           parses = true;
         } catch (const InputError&) {
           // A '#' unit that is no .node decodes to no points; written as such below.
@@ -461,13 +489,16 @@ int run_corpus_readable(const CorpusArgs& args) {
         text = bytes;  // already readable: the unit is its own text
         ++kept;
       } else {
-        text = fuzz::readable_unit(std::vector<uint8_t>(bytes.begin(), bytes.end()),
-                                   "libFuzzer unit " + unit.filename().string(), args.max_points);
+        const std::vector<uint8_t> data(bytes.begin(), bytes.end());
+        const std::string origin = "libFuzzer unit " + unit.filename().string();
+        text = args.pslg ? fuzz::readable_pslg_unit(data, origin)
+                         : fuzz::readable_unit(data, origin, args.max_points);
       }
       // Named by content, so converting a corpus twice gives the same files.
       char name[40];
-      std::snprintf(name, sizeof name, "fuzz-%016llx.node",
-                    static_cast<unsigned long long>(fuzz::content_hash(text)));
+      std::snprintf(name, sizeof name, "fuzz-%016llx.%s",
+                    static_cast<unsigned long long>(fuzz::content_hash(text)),
+                    args.pslg ? "poly" : "node");
       fuzz::save_atomically(args.output, name, text);
       ++written;
     }

@@ -19,6 +19,7 @@ struct TriangulateArgs {
   std::string impl = "cgal";
   std::string input, outbase;
   Options options;
+  bool no_steiner = false;  // --no-steiner: options.allow_steiner = false
 };
 int run_triangulate(const TriangulateArgs& args);
 
@@ -26,6 +27,7 @@ struct CheckArgs {
   std::string input, meshbase;
   std::string expect = "dt";
   double min_angle_deg = 0, max_area = 0;
+  bool keep_convex_hull = false;  // --convex-hull: the domain is the whole hull minus the holes
   bool json = false;
 };
 int run_check(const CheckArgs& args);
@@ -73,6 +75,7 @@ struct CorpusArgs {
   std::vector<std::string> units;
   std::string output;
   std::size_t max_points = 64;
+  bool pslg = false;  // units of fuzz_cdt*: .poly files
 };
 int run_corpus_readable(const CorpusArgs& args);
 

@@ -29,6 +29,10 @@ void add_triangulate(CLI::App& app, cli::TriangulateArgs& args) {
       ->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--max-area", args.options.max_area, "refinement: largest triangle area")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--convex-hull", args.options.keep_convex_hull,
+                "constrained: keep the exterior (the whole convex hull minus the holes)");
+  cmd->add_flag("--no-steiner", args.no_steiner,
+                "constrained: crossing segments are an error instead of meeting at a Steiner point");
   cmd->add_option("INPUT", args.input, "input file (.node .poly .off .json)")->required();
   cmd->add_option("OUTBASE", args.outbase, "output base name")->required();
 }
@@ -43,6 +47,8 @@ void add_check(CLI::App& app, cli::CheckArgs& args) {
       ->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--max-area", args.max_area, "quality: largest triangle area")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--convex-hull", args.keep_convex_hull,
+                "the domain keeps the exterior (as triangulate --convex-hull)");
   cmd->add_flag("--json", args.json, "print the report as JSON");
   cmd->add_option("INPUT", args.input, "input file (.node .poly .off .json)")->required();
   cmd->add_option("MESHBASE", args.meshbase, "mesh base name (or its .ele/.node)")->required();
@@ -140,6 +146,9 @@ void add_corpus(CLI::App& app, cli::CorpusArgs& args) {
   readable->add_option("--max-points", args.max_points, "as the target decodes (64; 16 for "
                                                         "fuzz_predicates)")
       ->capture_default_str();
+  readable->add_flag("--pslg", args.pslg,
+                     "units of the constrained targets (fuzz_cdt*): .poly files; --max-points "
+                     "is then ignored (48 points, 32 segments, as the targets decode)");
   cmd->require_subcommand(1);
 }
 

@@ -1,6 +1,7 @@
 #include "registry/registry.h"
 
 #include "impl/bowyer_watson/bowyer_watson.h"
+#include "impl/cdt/cdt.h"
 #include "impl/dnc/dnc.h"
 #include "impl/flip/flip.h"
 #include "impl/lift/lift.h"
@@ -33,6 +34,10 @@ const std::vector<Implementation>& implementations() {
        [](const Input& in, const Options& o) { return impl::sweep(in, o); }},
       {"lift", ImplKind::dt, "lower convex hull of the lifted points, own 3D hull (--kernel)",
        [](const Input& in, const Options& o) { return impl::lift(in, o); }},
+      {"cdt", ImplKind::cdt,
+       "constrained Delaunay of a PSLG: Lawson insertion, Sloan's segment flips, Steiner points "
+       "at crossings, holes eaten (--kernel, --convex-hull, --no-steiner)",
+       [](const Input& in, const Options& o) { return impl::cdt(in, o); }, "cdt"},
       {"cgal", ImplKind::peer,
        "CGAL Delaunay_triangulation_2, exact predicates inexact constructions kernel",
        [](const Input& in, const Options&) { return oracle::cgal_delaunay(in); }},

@@ -31,7 +31,7 @@ cp "$corpus"/* "$work/merged/"
   || { tail -20 "$work/merge.log" >&2; exit 1; }
 grep -E "MERGE-OUTER: [0-9]+ new files" "$work/merge.log" || true
 # A kept unit identical to a corpus file stays that file (name and content, binary seeds
-# included); new units become readable .node files. fuzz_io's units are reader inputs, not point
+# included); new units become readable .node files (.poly for the constrained targets). fuzz_io's units are reader inputs, not point
 # sets: they are kept as libFuzzer wrote them.
 declare -A old
 for f in "$corpus"/*; do [ -f "$f" ] && old[$(sha1sum <"$f" | cut -c1-40)]=$f; done
@@ -45,7 +45,10 @@ if [ -n "$(ls "$work/new")" ]; then
   if [ "$target" = fuzz_io ]; then
     for f in "$work/new"/*; do cp "$f" "$work/final/fuzz-$(sha1sum <"$f" | cut -c1-16)"; done
   else
-    "$build/cli/circumspect" corpus readable "$work/new" -o "$work/final" --max-points "$max_points"
+    case "$target" in
+      fuzz_cdt*) "$build/cli/circumspect" corpus readable --pslg "$work/new" -o "$work/final" ;;
+      *) "$build/cli/circumspect" corpus readable "$work/new" -o "$work/final" --max-points "$max_points" ;;
+    esac
   fi
 fi
 echo "corpus/$target: $(ls "$corpus" | wc -l) files before, $(ls "$work/final" | wc -l) after"

@@ -91,10 +91,33 @@ if awk -F'\t' 'NF != 3 || $2 !~ /^(dt|cdt|refine|peer)$/ { bad = 1 } END { exit 
 # gen: every family writes a readable input that cgal triangulates and check certifies.
 expect 0 "" -- "$bin" gen --list
 for family in $(cut -f1 "$tmp/out"); do
-  expect 0 "" -- "$bin" gen "$family" --n 60 --seed 5 -o "$tmp/g-$family.node"
-  expect 0 "" -- "$bin" triangulate --impl cgal "$tmp/g-$family.node" "$tmp/g-$family"
-  expect 0 "" -- "$bin" check "$tmp/g-$family.node" "$tmp/g-$family"
+  case "$family" in
+    pslg-*)  # a PSLG: a .poly, triangulated by cdt, certified as one, crossings included
+      expect 0 "" -- "$bin" gen "$family" --n 60 --seed 5 -o "$tmp/g-$family.poly"
+      # (OUTBASE.poly holds the mesh's segments: another base, or it would replace the input)
+      expect 0 "" -- "$bin" triangulate --impl cdt --convex-hull "$tmp/g-$family.poly" "$tmp/m-$family"
+      expect 0 "" -- "$bin" check --expect cdt --convex-hull "$tmp/g-$family.poly" "$tmp/m-$family" ;;
+    *)
+      expect 0 "" -- "$bin" gen "$family" --n 60 --seed 5 -o "$tmp/g-$family.node"
+      expect 0 "" -- "$bin" triangulate --impl cgal "$tmp/g-$family.node" "$tmp/g-$family"
+      expect 0 "" -- "$bin" check "$tmp/g-$family.node" "$tmp/g-$family" ;;
+  esac
 done
+expect 2 "a .node cannot hold segments" -- "$bin" gen pslg-crack --n 20 -o "$tmp/crack.node"
+
+# Constrained: a crossing becomes a Steiner point, which `dt` forbids and `cdt` accepts with a
+# note on stderr (stdout keeps the verdict last); --no-steiner makes it an input error (exit 2).
+printf '4 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4.1\n2 0\n1 1 3\n2 2 4\n0\n' >"$tmp/xin.poly"
+expect 0 "" -- "$bin" triangulate --impl cdt "$tmp/xin.poly" "$tmp/x"
+[ "$(head -n 1 "$tmp/x.node" | cut -d' ' -f1)" = 5 ] && pass || fail "one Steiner point expected: $(head -n 1 "$tmp/x.node")"
+expect 0 "" -- "$bin" check --expect cdt "$tmp/xin.poly" "$tmp/x"
+tail -n 1 "$tmp/out" | grep -q '^OK$' && pass || fail "verdict last: $(tail -n 1 "$tmp/out")"
+grep -q "^note: vertices: 1 Steiner points accepted" "$tmp/err" && pass || fail "tolerance note: $(cat "$tmp/err")"
+expect 2 "cross near" -- "$bin" triangulate --impl cdt --no-steiner "$tmp/xin.poly" "$tmp/x2"
+cp "$tmp/xin.poly" "$tmp/keep.poly"
+expect 2 "is the input" -- "$bin" triangulate --impl cdt "$tmp/xin.poly" "$tmp/xin"
+cmp -s "$tmp/xin.poly" "$tmp/keep.poly" && pass || fail "triangulate replaced its input"
+expect 1 "" -- "$bin" check --expect dt "$tmp/xin.poly" "$tmp/x"
 expect 2 "no family named 'nope'" -- "$bin" gen nope -o "$tmp/x.node"
 
 # A finding is status 1: a mesh with one triangle turned clockwise.

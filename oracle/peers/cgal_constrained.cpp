@@ -28,17 +28,19 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 using Face = Cdt::Face_handle;
 
+// The first copies at once, so that CGAL sorts them along its spatial curve (a range insert,
+// as CGAL's users would call it; one insert per point is several times slower). Only first
+// copies are handed over: a range insert of a duplicate would overwrite the first one's info.
 void insert_input(Cdt& cdt, const Input& input) {
   std::vector<uint32_t> first = first_copies(input.points);
+  std::vector<std::pair<K::Point_2, VertexInfo>> distinct;
+  for (uint32_t i = 0; i < first.size(); ++i)
+    if (first[i] == i)
+      distinct.push_back({K::Point_2(input.points[i].x, input.points[i].y), VertexInfo{i}});
+  cdt.insert(distinct.begin(), distinct.end());
   std::vector<Cdt::Vertex_handle> handle(input.points.size());
-  for (uint32_t i = 0; i < first.size(); ++i) {
-    if (first[i] != i) {
-      handle[i] = handle[first[i]];  // a duplicate is its first copy, inserted before it
-      continue;
-    }
-    handle[i] = cdt.insert(K::Point_2(input.points[i].x, input.points[i].y));
-    handle[i]->info().index = i;
-  }
+  for (auto v : cdt.finite_vertex_handles()) handle[v->info().index] = v;
+  for (uint32_t i = 0; i < first.size(); ++i) handle[i] = handle[first[i]];
   for (const Segment& s : input.segments)
     if (s[0] < handle.size() && s[1] < handle.size() && handle[s[0]] != handle[s[1]])
       cdt.insert_constraint(handle[s[0]], handle[s[1]]);
@@ -76,10 +78,15 @@ Mesh to_mesh(Cdt& cdt, const Input& input) {
     if (f->is_in_domain())
       mesh.triangles.push_back({f->vertex(0)->info().index, f->vertex(1)->info().index,
                                 f->vertex(2)->info().index});
-  for (auto e : cdt.finite_edges())
-    if (cdt.is_constrained(e))
-      mesh.segments.push_back({e.first->vertex(Cdt::cw(e.second))->info().index,
-                               e.first->vertex(Cdt::ccw(e.second))->info().index});
+  // Only the constrained edges that border a kept face: one inside a removed region (a hole,
+  // the carved exterior) is no edge of the mesh.
+  for (auto e : cdt.finite_edges()) {
+    if (!cdt.is_constrained(e)) continue;
+    auto kept = [&](Face f) { return !cdt.is_infinite(f) && f->is_in_domain(); };
+    if (!kept(e.first) && !kept(e.first->neighbor(e.second))) continue;
+    mesh.segments.push_back({e.first->vertex(Cdt::cw(e.second))->info().index,
+                             e.first->vertex(Cdt::ccw(e.second))->info().index});
+  }
   return mesh;
 }
 

@@ -1,0 +1,2 @@
+circumspect_add_library(impl_cdt SOURCES cdt.cpp DEPS circumspect::core circumspect::predicates)
+add_subdirectory(tests)
