@@ -28,15 +28,22 @@ int run_triangulate(const TriangulateArgs& args) {
               << "' (see `circumspect impls`)\n";
     return usage;
   }
-  // The mesh goes to OUTBASE.node/.ele/.poly: never a .poly or .ele over the input itself
-  // (`triangulate x.poly x` would replace the PSLG by the mesh's segments). OUTBASE.node over an
-  // input .node is allowed, as it always was: the mesh's first vertices are the input points in
-  // input order, so `triangulate x.node x` only adds x.ele beside it.
+  // The mesh goes to OUTBASE.node/.ele/.poly: never over a .poly input (`triangulate x.poly x`
+  // would replace the PSLG by the mesh's segments; refusing it also keeps the x.node that a
+  // vertex-less x.poly reads, which Steiner points would extend). OUTBASE.node over an input
+  // .node is allowed, as it always was: without segments there are no Steiner points and the
+  // mesh's vertices are the input points in input order, so `triangulate x.node x` only adds
+  // x.ele beside it.
+  // write_mesh strips a .node/.ele/.poly from OUTBASE, so compare what it will write.
+  std::filesystem::path base = args.outbase;
+  if (base.extension() == ".node" || base.extension() == ".ele" || base.extension() == ".poly")
+    base.replace_extension();
   for (const char* ext : {".ele", ".poly"}) {
+    const std::filesystem::path target = base.string() + ext;
     std::error_code ec;
-    if (std::filesystem::equivalent(args.input, args.outbase + ext, ec)) {
-      std::cerr << "circumspect: " << args.outbase << ext << " is the input " << args.input
-                << "; choose another OUTBASE\n";
+    if (std::filesystem::equivalent(args.input, target, ec)) {
+      std::cerr << "circumspect: writing " << target.string() << " would replace the input "
+                << args.input << "; choose another OUTBASE\n";
       return usage;
     }
   }

@@ -19,6 +19,8 @@
 //      and an outer cycle (a maximal run of non-hull boundary edges, closed along the hull)
 //      needs one unless carving and part of its hull side is not on a segment (then the outside
 //      reaches it).
+//  (4) a mesh without triangles, for points that span an area, is the whole hull uncovered:
+//      it needs a seed in the hull, or carving with some hull edge not on a segment.
 // Together these make the covered region the domain, with one known gap: an uncovered region
 // that a segment missing from the mesh (exempt in constraints.h because it lies in a hole)
 // splits further is taken as one region, so a seed in one part vouches for all of it.
@@ -290,8 +292,26 @@ bool on_any_cycle(const Context& ctx, const Point& s) {
 
 }  // namespace
 
+// No triangles at all although the distinct points span an area: the whole hull is uncovered,
+// which only the outside (carving, with a hull edge off the segments) or a seed can explain.
+void check_empty(Context& ctx, Violations& out) {
+  std::vector<Point> hull_poly;
+  for (uint32_t v : ctx.hull()) hull_poly.push_back(ctx.at(v));
+  if (carving(ctx) && open_to_outside(ctx, hull_poly, 0)) return;
+  if (seeded(ctx, hull_poly)) return;
+  out.add(kDomain, {}, ctx.hull(),
+          "gap: the mesh has no triangles, but the convex hull of the input holds no hole seed" +
+              std::string(carving(ctx) ? " and its boundary is all on segments"
+                                       : " (and the exterior is kept: no segments or "
+                                         "--convex-hull)"));
+}
+
 void check_domain(Context& ctx, Violations& out) {
-  if (ctx.ltriangles().empty() || ctx.mesh.vertices.size() < ctx.input.points.size()) return;
+  if (ctx.mesh.vertices.size() < ctx.input.points.size()) return;
+  if (ctx.ltriangles().empty()) {
+    if (ctx.points.expects_triangles()) check_empty(ctx, out);
+    return;
+  }
   auto on_hull = check_boundary_edges(ctx, out);
   for (std::size_t s = 0; s < ctx.input.holes.size(); ++s) {
     const Point& seed = ctx.input.holes[s];

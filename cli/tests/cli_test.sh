@@ -115,8 +115,12 @@ tail -n 1 "$tmp/out" | grep -q '^OK$' && pass || fail "verdict last: $(tail -n 1
 grep -q "^note: vertices: 1 Steiner points accepted" "$tmp/err" && pass || fail "tolerance note: $(cat "$tmp/err")"
 expect 2 "cross near" -- "$bin" triangulate --impl cdt --no-steiner "$tmp/xin.poly" "$tmp/x2"
 cp "$tmp/xin.poly" "$tmp/keep.poly"
-expect 2 "is the input" -- "$bin" triangulate --impl cdt "$tmp/xin.poly" "$tmp/xin"
+expect 2 "would replace the input" -- "$bin" triangulate --impl cdt "$tmp/xin.poly" "$tmp/xin"
+expect 2 "would replace the input" -- "$bin" triangulate --impl cdt "$tmp/xin.poly" "$tmp/xin.poly"
 cmp -s "$tmp/xin.poly" "$tmp/keep.poly" && pass || fail "triangulate replaced its input"
+printf '0 2 0 0\n1 0\n1 1 3\n0\n' >"$tmp/pts.poly"
+printf '4 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4.1\n' >"$tmp/pts.node"
+expect 2 "would replace the input" -- "$bin" triangulate --impl cdt "$tmp/pts.poly" "$tmp/pts"
 expect 1 "" -- "$bin" check --expect dt "$tmp/xin.poly" "$tmp/x"
 expect 2 "no family named 'nope'" -- "$bin" gen nope -o "$tmp/x.node"
 

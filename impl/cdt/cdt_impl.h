@@ -82,11 +82,12 @@ inline uint64_t edge_key(uint32_t a, uint32_t b) {
   return a < b ? (uint64_t{a} << 32 | b) : (uint64_t{b} << 32 | a);
 }
 
-// Monotone map of a double's order onto unsigned integers (-0 and +0 together), for the Morton
-// key: it only orders the insertion, no decision depends on it.
+// Monotone and gapless map of the finite doubles onto unsigned integers, -0 and +0 together:
+// consecutive doubles map to consecutive integers (the Morton key orders by it; ulps_apart counts
+// with it).
 inline uint64_t order_bits(double x) {
-  uint64_t b = std::bit_cast<uint64_t>(x == 0 ? 0.0 : x);
-  return (b >> 63) ? ~b : (b | (uint64_t{1} << 63));
+  const uint64_t b = std::bit_cast<uint64_t>(x);
+  return (b >> 63) ? ~b + 1 : (b | (uint64_t{1} << 63));
 }
 
 inline uint64_t spread32(uint64_t x) {
@@ -675,17 +676,29 @@ class Builder {
     // (7.8·10^5 vertices from 10^3 points before this rule).
     const bool induced = !originals_cross(piece.owner, other);
     if (snap == kNone && induced) {
-      // Distances in doubles: they only choose; every sign after this is exact.
-      auto off_line = [&](uint32_t v, const Point& p, const Point& q) {
+      // Distances in doubles, scaled by one power of two so that no product overflows (any
+      // finite double is valid input): they only choose; every sign after this is exact.
+      double big = 0;
+      for (const Point* q : {&pa, &pb, &pc, &pd})
+        big = std::max({big, std::abs(q->x), std::abs(q->y)});
+      int exponent = 0;
+      std::frexp(big, &exponent);
+      auto scaled = [&](const Point& q) {
+        return Point{std::ldexp(q.x, -exponent), std::ldexp(q.y, -exponent)};
+      };
+      auto off_line = [&](uint32_t v, const Point& p0, const Point& q0) {
+        const Point p = scaled(p0), q = scaled(q0), w = scaled(pts_[v]);
         const double dx = q.x - p.x, dy = q.y - p.y;
-        return std::abs(dx * (pts_[v].y - p.y) - dy * (pts_[v].x - p.x)) / std::hypot(dx, dy);
+        return std::abs(dx * (w.y - p.y) - dy * (w.x - p.x)) / std::hypot(dx, dy);
       };
       double best = std::numeric_limits<double>::infinity();
       for (uint32_t v : {piece.a, piece.b, c, d}) {
         const double off = v == c || v == d ? off_line(v, pa, pb) : off_line(v, pc, pd);
         if (off < best) best = off, snap = v;
       }
-      nearest = std::max(ulps_apart(x.x, pts_[snap].x), ulps_apart(x.y, pts_[snap].y));
+      // No finite distance (a degenerate scale): a Steiner point, as for a real crossing.
+      if (snap != kNone)
+        nearest = std::max(ulps_apart(x.x, pts_[snap].x), ulps_apart(x.y, pts_[snap].y));
     }
     if (snap != kNone) {
       ++stats_.snapped;
@@ -736,10 +749,14 @@ class Builder {
     const Point &pa = pts_[a], &pb = pts_[b];
     std::deque<std::pair<uint32_t, uint32_t>> queue(crossed_.begin(), crossed_.end());
     std::vector<std::pair<uint32_t, uint32_t>> made;
+    // Sloan's swaps end with the segment an edge, after O(k²) flips for k crossed edges; an edge
+    // whose quadrilateral is not convex waits its turn, up to k times per flip.
     const uint64_t k = queue.size();
-    const uint64_t limit = 4 * (k + 2) * (k + 2) + 64;
+    const uint64_t flip_limit = 4 * (k + 2) * (k + 2) + 64, pop_limit = flip_limit * (k + 2);
+    uint64_t flips = 0;
     for (uint64_t step = 0; !queue.empty(); ++step) {
-      if (step > limit) fail("forcing " + segment_name(piece.owner) + " ran out of its step budget");
+      if (step > pop_limit || flips > flip_limit)
+        fail("forcing " + segment_name(piece.owner) + " ran out of its step budget");
       const auto [q, r] = queue.front();
       queue.pop_front();
       const auto [t, i] = find_edge(q, r);
@@ -755,6 +772,7 @@ class Builder {
       }
       flip(t, i, u, j);
       ++stats_.segment_flips;
+      ++flips;
       if ((p == a && s == b) || (p == b && s == a)) continue;
       const int op = K::orient2d(pa, pb, pts_[p]), os = K::orient2d(pa, pb, pts_[s]);
       if (op * os < 0)

@@ -54,7 +54,12 @@ void mark_removed(Cdt& cdt, const Input& input, bool from_outside) {
   if (from_outside)
     for (Face f : cdt.all_face_handles())
       if (cdt.is_infinite(f)) todo.push(f);
-  for (const Point& h : input.holes) todo.push(cdt.locate(K::Point_2(h.x, h.y)));
+  // A seed outside the hull removes nothing (Triangle's rule and ours): CGAL's locate gives an
+  // infinite face there, and a flood from it would remove every face not fenced by segments.
+  for (const Point& h : input.holes) {
+    const Face f = cdt.locate(K::Point_2(h.x, h.y));
+    if (!cdt.is_infinite(f)) todo.push(f);
+  }
   while (!todo.empty()) {
     Face f = todo.front();
     todo.pop();

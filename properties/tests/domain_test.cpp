@@ -166,3 +166,26 @@ TEST_CASE("domain: input points inside holes need not be vertices", "[properties
   CHECK(flags(check_as(in, mesh_of(in.points, tris), Expectation::dt), "vertices",
               "input point 8 is not a vertex"));
 }
+
+TEST_CASE("domain flags a mesh without triangles that nothing explains", "[properties][domain]") {
+  using namespace circumspect;
+  const std::vector<Point> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const Mesh empty{square, {}, {}};
+  properties::Expect cdt;
+  cdt.kind = properties::Expectation::cdt;
+  auto domain_flags = [&](const Input& in, const properties::Expect& e) {
+    for (const auto& v : properties::check(in, empty, e).violations)
+      if (v.property == "domain") return true;
+    return false;
+  };
+  // No segments, no seed: the hull is the domain and must be covered.
+  CHECK(domain_flags(Input{square, {}, {}}, cdt));
+  // A seed outside the hull removes nothing.
+  CHECK(domain_flags(Input{square, {}, {{5, 5}}}, cdt));
+  // A seed inside the hull, with no segment to stop it, removes everything: empty is right.
+  CHECK_FALSE(domain_flags(Input{square, {}, {{0.5, 0.5}}}, cdt));
+  // Carving with a hull edge off the segments: the outside reaches everything.
+  CHECK_FALSE(domain_flags(Input{square, {{0, 2}}, {}}, cdt));
+  // Carving, but the whole boundary is segments: the square is the domain.
+  CHECK(domain_flags(Input{square, {{0, 1}, {1, 2}, {2, 3}, {3, 0}}, {}}, cdt));
+}
