@@ -96,7 +96,10 @@ std::string evaluate_here(const Subject& subject, const Input& input, bool keep_
     // exact checks already, so the comparison is skipped and the run says why.
     try {
       Mesh reference = subject.reference->triangulate(input, reference_options);
-      found = properties::same_subdivision(input, mesh, reference);
+      // Other Steiner points (CGAL constructs crossings inexactly, even representable ones):
+      // a rounding policy's difference, certified by the checks but not compared.
+      if (!pslg || reference.vertices.size() == mesh.vertices.size())
+        found = properties::same_subdivision(input, mesh, reference);
       if (!found.empty()) {
         // Both cannot be right: a Delaunay subdivision is unique. Say which the checkers blame.
         properties::Report theirs = properties::check(input, reference, subject.expect);

@@ -208,8 +208,16 @@ bool at_another_segment(const Context& ctx, const Point& a, const Point& b, cons
 // crossing may pass an input vertex off the segment.
 template <class Moves, class Passable>
 ToleranceChain search_chain(const Context& ctx, uint32_t start, uint32_t end, const Point& a,
-                            const Point& b, Moves moves, Passable passable) {
+                            const Point& b, Moves moves, Passable passable,
+                            bool forbid_unexplained = false) {
   constexpr std::size_t kBudget = 1 << 16;
+  const std::size_t input_points = ctx.input.points.size();
+  // An input vertex off [a, b] at no other segment: allowed only on a chain through a Steiner
+  // point (checked when a chain is found); the second search never takes one.
+  auto unexplained = [&](uint32_t v) {
+    return v < kEndPoint && ctx.vid(v) < input_points && !on_segment(a, b, ctx.lp(v)) &&
+           !at_another_segment(ctx, a, b, ctx.lp(v));
+  };
   ToleranceChain result;
   result.furthest = start < kStartPoint ? start : kNone;
   std::unordered_set<uint32_t> dead;
@@ -233,7 +241,7 @@ ToleranceChain search_chain(const Context& ctx, uint32_t start, uint32_t end, co
                        " steps";
       return result;
     }
-    if (!passable(path.back(), m)) continue;
+    if (!passable(path.back(), m) || (forbid_unexplained && unexplained(m.to))) continue;
     if (m.to < kEndPoint && (result.furthest == kNone ||
                              oracle::dot_sign(ctx.lp(result.furthest), ctx.lp(m.to), a, b) > 0))
       result.furthest = m.to;
@@ -243,15 +251,21 @@ ToleranceChain search_chain(const Context& ctx, uint32_t start, uint32_t end, co
   }
   if (path.empty()) return result;
   const std::size_t n = ctx.input.points.size();
-  bool steiner = false, unexplained = false;
+  bool steiner = false, off = false;
   for (std::size_t k = 1; k + 1 < path.size(); ++k) {
     const uint32_t v = path[k];
     if (ctx.vid(v) >= n)
       steiner = true;
-    else if (!on_segment(a, b, ctx.lp(v)) && !at_another_segment(ctx, a, b, ctx.lp(v)))
-      unexplained = true;
+    else if (unexplained(v))
+      off = true;
   }
-  if (unexplained && !steiner) {
+  if (off && !steiner) {
+    // The first chain found is not acceptable; another may be, without such vertices (the
+    // dead-end memory above is only valid for one rule, hence a second search).
+    if (!forbid_unexplained) {
+      ToleranceChain again = search_chain(ctx, start, end, a, b, moves, passable, true);
+      if (!again.path.empty()) return again;
+    }
     result.failure = "the only chain near it leaves it through input vertices alone, at no "
                      "crossing (no Steiner point bent it, and no other segment passes within "
                      "tolerance of them)";
@@ -361,10 +375,22 @@ ToleranceChain piecewise_chain(const Context& ctx, const MeshGrid& grid, uint32_
       for (uint32_t w : nearby.tail) out.push_back({w, true});
     if (v == start)
       for (uint32_t w : nearby.head) out.push_back({w, true});
-    if (next == along.end() && lb == kNone) out.push_back({kEndPoint, true});
-    for (auto it = next;
-         it != along.end() && oracle::dot_sign(ctx.lp(*next), ctx.lp(*it), a, b) == 0; ++it)
-      out.push_back({*it, true});
+    // Gaps: to the end, and to the next few vertices along (not only the nearest: a stray
+    // vertex within tolerance, far off the segment for its own size, must not block the way).
+    // Any gap is passable only if it meets no triangle's interior, whichever vertices it skips.
+    // Moves are taken from the back: the farthest gap is pushed first, so the nearest is
+    // tried first, and edges (pushed last) before any gap.
+    std::vector<Move> gaps;
+    constexpr int kGapTargets = 8;
+    int targets = 0;
+    for (auto it = next; it != along.end() && *it != lb; ++it) {
+      const bool tied = oracle::dot_sign(ctx.lp(*next), ctx.lp(*it), a, b) == 0;
+      if (!tied && targets >= kGapTargets) break;
+      gaps.push_back({*it, true});
+      ++targets;
+    }
+    out.push_back({end, true});
+    out.insert(out.end(), gaps.rbegin(), gaps.rend());
     if (mesh_vertex)
       for (uint32_t w : edge_moves(ctx, v, la, lb, a, b)) out.push_back({w, false});
     return out;

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "oracle/exact.h"
 #include "properties/boundary.h"
@@ -57,11 +58,20 @@ bool along_segments(const Context& ctx, const Point& p, const Point& q) {
 }
 
 // Whether the segment [p, q] lies on one hull edge (exact). The hull names mesh vertices.
-bool on_hull_edge(Context& ctx, const Point& p, const Point& q) {
+// hull_pos: per mesh vertex (original number), its index in ctx.hull(), or kNone. A hull vertex
+// p starts hull edge pos[p] and ends the one before, so its edges are found at once; only a
+// vertex that is no hull vertex (a Steiner point inside a hull edge) is looked up edge by edge.
+// (One linear search per boundary edge took 60 s at 10^5 points with 5·10^4 collinear hull points.)
+bool on_hull_edge(Context& ctx, const std::vector<uint32_t>& hull_pos, uint32_t pv, const Point& p,
+                  const Point& q) {
   const auto& hull = ctx.hull();
   const auto& pts = ctx.mesh.vertices;
   const std::size_t h = hull.size();
-  auto e = hull_edge_of(pts, hull, p);
+  std::optional<uint32_t> e;
+  if (hull_pos[pv] != kNone)
+    e = hull_pos[pv];
+  else
+    e = hull_edge_of(pts, hull, p);
   if (!e) return false;
   if (on_segment(pts[hull[*e]], pts[hull[(*e + 1) % h]], q)) return true;
   uint32_t before = (*e + h - 1) % h;  // p may be hull[e], which also ends the previous edge
@@ -107,6 +117,8 @@ std::vector<std::vector<uint8_t>> check_boundary_edges(Context& ctx, Violations&
   const bool carve = carving(ctx);
   std::vector<std::vector<uint8_t>> on_hull(ctx.cycles.size());
   std::vector<uint8_t> exterior(ctx.ltriangles().size(), 0);
+  std::vector<uint32_t> hull_pos(ctx.mesh.vertices.size(), kNone);
+  for (uint32_t e = 0; e < ctx.hull().size(); ++e) hull_pos[ctx.hull()[e]] = e;
   for (std::size_t c = 0; c < ctx.cycles.size(); ++c) {
     const Cycle& cy = ctx.cycles[c];
     const std::size_t k = cy.vertices.size();
@@ -114,7 +126,7 @@ std::vector<std::vector<uint8_t>> check_boundary_edges(Context& ctx, Violations&
     for (std::size_t i = 0; i < k; ++i) {
       uint32_t u = cy.vertices[i], v = cy.vertices[(i + 1) % k];
       const uint32_t t = Topology::triangle_of(cy.halfedges[i]);
-      on_hull[c][i] = on_hull_edge(ctx, ctx.lp(u), ctx.lp(v));
+      on_hull[c][i] = on_hull_edge(ctx, hull_pos, ctx.vid(u), ctx.lp(u), ctx.lp(v));
       if (chains.contains(u, v) || (on_hull[c][i] && !carve)) continue;
       if (!on_hull[c][i]) {
         out.add(kDomain, {ctx.tid(t)}, ctx.vids({u, v}),

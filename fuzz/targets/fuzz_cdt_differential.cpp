@@ -68,7 +68,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   properties::Expect expect;
   expect.kind = properties::Expectation::cdt;
-  if (properties::crossing_rounded(input) || !properties::check(input, *reference, expect).ok())
+  // CGAL constructs even representable crossings inexactly (Epick): when it made other Steiner
+  // points than ours, the meshes are certified, not compared.
+  if (properties::crossing_rounded(input) || !properties::check(input, *reference, expect).ok() ||
+      reference->vertices.size() != mesh.vertices.size())
     return 0;
   std::vector<properties::Violation> differences;
   try {

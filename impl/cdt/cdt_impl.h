@@ -686,10 +686,15 @@ class Builder {
       auto scaled = [&](const Point& q) {
         return Point{std::ldexp(q.x, -exponent), std::ldexp(q.y, -exponent)};
       };
+      // Distance to the piece, not its line: an end far along the line's extension (nearly
+      // collinear segments) is no crossing of the piece.
       auto off_line = [&](uint32_t v, const Point& p0, const Point& q0) {
         const Point p = scaled(p0), q = scaled(q0), w = scaled(pts_[v]);
-        const double dx = q.x - p.x, dy = q.y - p.y;
-        return std::abs(dx * (w.y - p.y) - dy * (w.x - p.x)) / std::hypot(dx, dy);
+        const double dx = q.x - p.x, dy = q.y - p.y, len2 = dx * dx + dy * dy;
+        const double t = ((w.x - p.x) * dx + (w.y - p.y) * dy) / len2;
+        if (!(t > 0)) return std::hypot(w.x - p.x, w.y - p.y);
+        if (!(t < 1)) return std::hypot(w.x - q.x, w.y - q.y);
+        return std::abs(dx * (w.y - p.y) - dy * (w.x - p.x)) / std::sqrt(len2);
       };
       double best = std::numeric_limits<double>::infinity();
       for (uint32_t v : {piece.a, piece.b, c, d}) {
