@@ -87,7 +87,7 @@ std::string evaluate_here(const Subject& subject, const Input& input, bool keep_
   // policy of its own (properties::crossing_rounded): such meshes are certified, not compared.
   const bool pslg = subject.expect.kind != properties::Expectation::dt;
   if (found.empty() && subject.reference && !mesh.triangles.empty() &&
-      !(pslg && properties::crossing_rounded(input))) {
+      !(pslg && (properties::crossing_rounded(input) || properties::seed_on_constraint(input)))) {
     Options reference_options;
     reference_options.min_angle_deg = subject.options.min_angle_deg;
     reference_options.max_area = subject.options.max_area;

@@ -148,6 +148,11 @@ bool segments_cross(const Input& input);
 // tests compare subdivisions only for inputs without such crossings (a crossing at a
 // representable point, such as two lattice segments, is exact and compared).
 bool crossing_rounded(const Input& input);
+// Whether a hole seed lies exactly on an input point or segment. The seed then starts from one
+// triangle that holds it, on one side of the segment or another — no definition says which —
+// and two correct meshes may differ (Triangle's and CGAL's locate both pick one); the domain
+// check accepts either. Compared only without such seeds.
+bool seed_on_constraint(const Input& input);
 
 // "dt" | "cdt" | "conforming" | "quality"; std::invalid_argument otherwise.
 Expectation parse_expectation(std::string_view text);

@@ -64,4 +64,20 @@ bool crossing_rounded(const Input& input) {
   });
 }
 
+bool seed_on_constraint(const Input& input) {
+  const auto& p = input.points;
+  for (const Point& h : input.holes) {
+    for (const Point& q : p)
+      if (q == h) return true;
+    for (const auto& [i, j] : input.segments) {
+      if (i >= p.size() || j >= p.size()) continue;
+      const Point &a = p[i], &b = p[j];
+      if (std::min(a.x, b.x) <= h.x && h.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= h.y &&
+          h.y <= std::max(a.y, b.y) && oracle::orient2d(a, b, h) == 0)
+        return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace circumspect::properties

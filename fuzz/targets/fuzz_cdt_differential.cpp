@@ -70,7 +70,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   expect.kind = properties::Expectation::cdt;
   // CGAL constructs even representable crossings inexactly (Epick): when it made other Steiner
   // points than ours, the meshes are certified, not compared.
-  if (properties::crossing_rounded(input) || !properties::check(input, *reference, expect).ok() ||
+  if (properties::crossing_rounded(input) || properties::seed_on_constraint(input) ||
+      !properties::check(input, *reference, expect).ok() ||
       reference->vertices.size() != mesh.vertices.size())
     return 0;
   std::vector<properties::Violation> differences;

@@ -290,3 +290,13 @@ TEST_CASE("segments_cross: only interiors meeting in one point", "[properties][c
   CHECK(circumspect::properties::crossing_rounded(skew));
   CHECK_FALSE(circumspect::properties::crossing_rounded(with({{0, 1}, {4, 5}})));
 }
+
+TEST_CASE("seed_on_constraint: seeds on input points or segments", "[properties][crossings]") {
+  using circumspect::Input;
+  using circumspect::properties::seed_on_constraint;
+  const std::vector<circumspect::Point> p = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  CHECK(seed_on_constraint(Input{p, {{0, 2}}, {{2, 2}}}));      // on the diagonal segment
+  CHECK(seed_on_constraint(Input{p, {{0, 2}}, {{4, 4}}}));      // on a point
+  CHECK_FALSE(seed_on_constraint(Input{p, {{0, 2}}, {{1, 2}}}));  // off both
+  CHECK_FALSE(seed_on_constraint(Input{p, {{0, 2}}, {{5, 5}}}));  // on the line, past the end
+}
