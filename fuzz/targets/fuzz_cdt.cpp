@@ -30,24 +30,6 @@ constexpr std::size_t kMaxSegments = fuzz::kCdtTargetMaxSegments;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const Implementation& impl =
       fuzz::registered_or_abort("fuzz_cdt", CIRCUMSPECT_FUZZ_IMPL);
-  Input input = fuzz::decode_pslg(data, size, kMaxPoints, kMaxSegments);
-  Options options;
-  options.kernel = Kernel::robust;
-  Mesh mesh;
-  try {
-    mesh = impl.triangulate(input, options);
-  } catch (const std::exception& e) {
-    fuzz::report_pslg_finding(impl.name + " (robust) threw: " + e.what(), input);
-  }
-  properties::Expect expect;
-  expect.kind = properties::Expectation::cdt;
-  properties::Report report;
-  try {
-    report = properties::check(input, mesh, expect);
-  } catch (const std::exception& e) {
-    fuzz::report_pslg_finding("the cdt check of " + impl.name + "'s mesh threw: " + e.what(), input);
-  }
-  if (!report.ok())
-    fuzz::report_pslg_finding(impl.name + " (robust) fails the cdt check: " + fuzz::describe_violations(report.violations), input);
+  fuzz::certified_cdt(impl, fuzz::decode_pslg(data, size, kMaxPoints, kMaxSegments));
   return 0;
 }

@@ -31,35 +31,15 @@ using namespace circumspect;
 constexpr std::size_t kMaxPoints = fuzz::kCdtTargetMaxPoints;
 constexpr std::size_t kMaxSegments = fuzz::kCdtTargetMaxSegments;
 
-void certify(const Implementation& impl, const Input& input, const Mesh& mesh) {
-  properties::Expect expect;
-  expect.kind = properties::Expectation::cdt;
-  properties::Report report;
-  try {
-    report = properties::check(input, mesh, expect);
-  } catch (const std::exception& e) {
-    fuzz::report_pslg_finding("the cdt check of " + impl.name + "'s mesh threw: " + e.what(), input);
-  }
-  if (!report.ok())
-    fuzz::report_pslg_finding(impl.name + " fails the cdt check: " + fuzz::describe_violations(report.violations),
-                              input);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const Implementation& ours = fuzz::registered_or_abort("fuzz_cdt_differential", CIRCUMSPECT_FUZZ_IMPL);
   static const Implementation& cgal = fuzz::registered_or_abort("fuzz_cdt_differential", "cgal-cdt");
   Input input = fuzz::decode_pslg(data, size, kMaxPoints, kMaxSegments);
+  const Mesh mesh = fuzz::certified_cdt(ours, input);
   Options options;
   options.kernel = Kernel::robust;
-  Mesh mesh;
-  try {
-    mesh = ours.triangulate(input, options);
-  } catch (const std::exception& e) {
-    fuzz::report_pslg_finding(ours.name + " (robust) threw: " + e.what(), input);
-  }
-  certify(ours, input, mesh);
   std::optional<Mesh> reference;
   try {
     reference = cgal.triangulate(input, options);
