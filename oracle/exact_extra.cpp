@@ -68,16 +68,17 @@ cpp_int cross(const cpp_int& ax, const cpp_int& ay, const cpp_int& bx, const cpp
   return ax * by - ay * bx;
 }
 
-}  // namespace
-
-bool within_tolerance(const Point& a, const Point& b, const Point& p) {
+// within_tolerance with M taken over the first `scale_from` of the six coordinates' integers
+// (0: all of them; 4: p's alone).
+bool within_scaled_tolerance(const Point& a, const Point& b, const Point& p,
+                             std::size_t scale_from) {
   int e0 = 0;
   auto v = detail::to_common_integers<6>({a.x, a.y, b.x, b.y, p.x, p.y}, &e0);
   // Lengths in units of 2^e0. T / 2^e0 = M·2^-40 + 2^(-1060 - e0) is fractional in general, so
   // T is taken in units of 2^(e0 - k), k = max(40, 1060 + e0): both terms are then integers, and
   // every squared length in units of 2^(2·e0) is compared after multiplying by 2^(2k).
   cpp_int m = 0;
-  for (const cpp_int& c : v) m = std::max(m, cpp_int(abs(c)));
+  for (std::size_t i = scale_from; i < v.size(); ++i) m = std::max(m, cpp_int(abs(v[i])));
   const int k = std::max(40, 1060 + e0);
   const cpp_int t = (m << (k - 40)) + (cpp_int(1) << (k - 1060 - e0));
   const cpp_int t2 = t * t;
@@ -93,6 +94,16 @@ bool within_tolerance(const Point& a, const Point& b, const Point& p) {
   }
   const cpp_int c = cross(dx, dy, wx, wy);
   return ((c * c) << (2 * k)) <= t2 * dd;
+}
+
+}  // namespace
+
+bool within_tolerance(const Point& a, const Point& b, const Point& p) {
+  return within_scaled_tolerance(a, b, p, 0);
+}
+
+bool within_own_tolerance(const Point& a, const Point& b, const Point& p) {
+  return within_scaled_tolerance(a, b, p, 4);
 }
 
 bool ray_meets_segment(const Point& v, const Point& w1, const Point& w2, const Point& s0,

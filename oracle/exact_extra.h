@@ -42,6 +42,12 @@ inline constexpr std::string_view kToleranceText =
 // compared in integers, no square root and no rounding.
 bool within_tolerance(const Point& a, const Point& b, const Point& p);
 
+// The same test with M = max |coordinate| of p alone: p is near [a, b] for its own size. Not a
+// tolerance any checker grants (a segment's Steiner points may be far smaller than its ends); a
+// search uses it to try first the vertices that lie on the segment up to rounding, before those
+// only within T of it because the segment is large.
+bool within_own_tolerance(const Point& a, const Point& b, const Point& p);
+
 // The ray from v in direction (w1 - v) + (w2 - v) — strictly inside the angle w1 v w2 when that
 // angle is strictly between 0 and π — followed from v up to (and including) its crossing with
 // the line through p and q: whether it meets the closed segment [s0, s1] at a point other than

@@ -319,10 +319,11 @@ bool touches_interior(const Context& ctx, const MeshGrid& grid, const Point& p, 
 
 // The used mesh vertices within tolerance of [a, b] (exactly on it included) but for a's: `along`
 // those strictly between the ends and b itself, sorted along a → b (ties by number); `head` and
-// `tail` those in the head and the tail (part_of). A cheap floating-point filter drops the
-// vertices far from the segment's line before the exact test (below).
+// `tail` those in the head and the tail (part_of); `close` those of `along` within tolerance for
+// their own size (oracle::within_own_tolerance), in the same order. A cheap floating-point filter
+// drops the vertices far from the segment's line before the exact test (below).
 struct Nearby {
-  std::vector<uint32_t> head, along, tail;
+  std::vector<uint32_t> head, along, tail, close;
 };
 
 Nearby vertices_along(const Context& ctx, const MeshGrid& grid, const Point& a, const Point& b,
@@ -341,6 +342,8 @@ Nearby vertices_along(const Context& ctx, const MeshGrid& grid, const Point& a, 
     const int d = oracle::dot_sign(ctx.lp(u), ctx.lp(w), a, b);
     return d > 0 || (d == 0 && u < w);
   });
+  for (uint32_t v : found.along)
+    if (oracle::within_own_tolerance(a, b, ctx.lp(v))) found.close.push_back(v);
   return found;
 }
 
@@ -368,29 +371,39 @@ ToleranceChain piecewise_chain(const Context& ctx, const MeshGrid& grid, uint32_
       return out;
     }
     const Point& p = at(v);
-    auto next = std::partition_point(along.begin(), along.end(), [&](uint32_t w) {
-      return oracle::dot_sign(p, ctx.lp(w), a, b) <= 0;
-    });
+    auto ahead = [&](uint32_t w) { return oracle::dot_sign(p, ctx.lp(w), a, b) <= 0; };
+    auto next = std::partition_point(along.begin(), along.end(), ahead);
     if (next == along.end() || *next == lb)
       for (uint32_t w : nearby.tail) out.push_back({w, true});
     if (v == start)
       for (uint32_t w : nearby.head) out.push_back({w, true});
     // Gaps: to the end, and to the next few vertices along (not only the nearest: a stray
-    // vertex within tolerance, far off the segment for its own size, must not block the way).
-    // Any gap is passable only if it meets no triangle's interior, whichever vertices it skips.
-    // Moves are taken from the back: the farthest gap is pushed first, so the nearest is
-    // tried first, and edges (pushed last) before any gap.
-    std::vector<Move> gaps;
+    // vertex within tolerance, far off the segment for its own size, must not block the way),
+    // and to the next few of those close to it for their own size: a large segment's T may
+    // admit a whole cluster of tiny vertices, the nearest of which all lie off it, and the way
+    // on goes through the one on it. Any gap is passable only if it meets no triangle's
+    // interior, whichever vertices it skips. Moves are taken from the back: the farthest gap is
+    // pushed first, so the nearest close one is tried first, and edges (pushed last) before any
+    // gap.
     constexpr int kGapTargets = 8;
-    int targets = 0;
-    for (auto it = next; it != along.end() && *it != lb; ++it) {
-      const bool tied = oracle::dot_sign(ctx.lp(*next), ctx.lp(*it), a, b) == 0;
-      if (!tied && targets >= kGapTargets) break;
-      gaps.push_back({*it, true});
-      ++targets;
-    }
+    auto gaps_from = [&](auto first, auto last) {
+      std::vector<Move> gaps;
+      int targets = 0;
+      for (auto it = first; it != last && *it != lb; ++it) {
+        const bool tied = oracle::dot_sign(ctx.lp(*first), ctx.lp(*it), a, b) == 0;
+        if (!tied && targets >= kGapTargets) break;
+        gaps.push_back({*it, true});
+        ++targets;
+      }
+      return gaps;
+    };
+    const std::vector<Move> gaps = gaps_from(next, along.end());
+    const std::vector<Move> close = gaps_from(
+        std::partition_point(nearby.close.begin(), nearby.close.end(), ahead),
+        nearby.close.end());
     out.push_back({end, true});
     out.insert(out.end(), gaps.rbegin(), gaps.rend());
+    out.insert(out.end(), close.rbegin(), close.rend());
     if (mesh_vertex)
       for (uint32_t w : edge_moves(ctx, v, la, lb, a, b)) out.push_back({w, false});
     return out;

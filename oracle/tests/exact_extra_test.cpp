@@ -136,6 +136,26 @@ TEST_CASE("within_tolerance is exact at T = 2^-40·M + 2^-1060", "[oracle][exact
   CHECK_FALSE(oracle::within_tolerance({7, 3}, {0, 0}, {35.0 / 12, 1.25 + std::ldexp(1.0, -20)}));
 }
 
+TEST_CASE("within_own_tolerance scales with the point alone", "[oracle][exact-extra]") {
+  // A segment of size 2^7 near the origin: T is about 2^-33 for every point, yet a point at
+  // 2^-1000 is near the segment for its own size only within about 2^-1040.
+  const Point a{128, 128}, b{0, 0};
+  const double tiny = std::ldexp(1.0, -1000), off = std::ldexp(1.0, -1030);
+  CHECK(oracle::within_tolerance(a, b, {tiny, tiny + off}));
+  CHECK_FALSE(oracle::within_own_tolerance(a, b, {tiny, tiny + off}));
+  CHECK(oracle::within_own_tolerance(a, b, {tiny, tiny}));
+  // M = |p| = 2^-1000 (p on the axis): T = 2^-1040 + 2^-1060 at the bound and one ulp past it.
+  const double t1040 = std::ldexp(1.0, -1040);
+  CHECK(oracle::within_own_tolerance({0, 0}, {1, 0}, {tiny, t1040}));
+  CHECK_FALSE(
+      oracle::within_own_tolerance({0, 0}, {1, 0}, {tiny, t1040 + std::ldexp(1.0, -1059)}));
+  // Large coordinates: at the middle of [0, 2^1000] the point's own M is 2^999, so T = 2^959.
+  const double big = std::ldexp(1.0, 1000), t959 = std::ldexp(1.0, 959);
+  CHECK(oracle::within_own_tolerance({0, 0}, {big, 0}, {big / 2, t959}));
+  CHECK_FALSE(oracle::within_own_tolerance({0, 0}, {big, 0}, {big / 2, 2 * t959}));
+  CHECK(oracle::within_tolerance({0, 0}, {big, 0}, {big / 2, 2 * t959}));
+}
+
 TEST_CASE("within_tolerance agrees with long double far from the bound", "[oracle][exact-extra]") {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1), lg(-44, -36);
