@@ -1,12 +1,19 @@
 // fuzz_cdt_differential: any bytes → a PSLG of at most 48 points and 32 segments → the
 // constrained triangulator CIRCUMSPECT_FUZZ_IMPL (`cdt`) and the `cgal-cdt` peer. Our mesh must
-// pass the exact `cdt` check; when CGAL's passes too and no two segments cross, both must have
-// the same subdivision (a constrained Delaunay triangulation is unique up to cocircular
-// points). Crossings at rounded points are split where each implementation rounds or snaps the crossing,
-// a policy of its own (properties::crossing_rounded), so those meshes are certified, not
-// compared. An exception of ours is a finding; CGAL's exception, or a CGAL mesh the checkers
-// flag, skips the comparison: this target is about ours (`circumspect run --impl cgal-cdt`
-// examines the peer).
+// pass the exact `cdt` check; when CGAL's passes too, both must have the same subdivision (a
+// constrained Delaunay triangulation is unique up to cocircular points) unless a triangulator's
+// own policy decided part of it, where the meshes are certified, not compared:
+//   - a crossing at a point that is no pair of doubles (properties::crossing_rounded): each
+//     rounds or snaps it its own way;
+//   - a crossing at a representable point that is no vertex of a mesh: that triangulator took
+//     it at a vertex a few ulps away (cdt.h's snapping; ours bent one segment through an end of
+//     the other where CGAL bent the other: fuzz-f67119a13025cb43.poly in the corpus);
+//   - other Steiner points than ours (CGAL constructs even representable crossings inexactly),
+//     or a hole seed on a segment or point (properties::seed_on_constraint).
+// An exception of ours is a finding; CGAL's exception, or a CGAL mesh the checkers flag, skips
+// the comparison: this target is about ours (`circumspect run --impl cgal-cdt` examines the
+// peer).
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +23,7 @@
 #include <vector>
 
 #include "fuzz/decode.h"
+#include "oracle/exact.h"
 #include "properties/check.h"
 #include "fuzz/targets/target_support.h"
 #include "registry/registry.h"
@@ -30,6 +38,27 @@ using namespace circumspect;
 
 constexpr std::size_t kMaxPoints = fuzz::kCdtTargetMaxPoints;
 constexpr std::size_t kMaxSegments = fuzz::kCdtTargetMaxSegments;
+
+// Whether every crossing of two input segments (interiors meeting in one point) is a vertex of
+// the mesh: a vertex on both lines, exactly, is their one common point, so nothing is
+// constructed. O(m² · V), small at the target's bounds.
+bool crossings_are_vertices(const Input& input, const Mesh& mesh) {
+  const auto& p = input.points;
+  for (std::size_t s = 0; s < input.segments.size(); ++s) {
+    const Point &a = p[input.segments[s][0]], &b = p[input.segments[s][1]];
+    for (std::size_t t = s + 1; t < input.segments.size(); ++t) {
+      const Point &c = p[input.segments[t][0]], &d = p[input.segments[t][1]];
+      if (oracle::orient2d(a, b, c) * oracle::orient2d(a, b, d) >= 0 ||
+          oracle::orient2d(c, d, a) * oracle::orient2d(c, d, b) >= 0)
+        continue;
+      auto at_crossing = [&](const Point& v) {
+        return oracle::orient2d(a, b, v) == 0 && oracle::orient2d(c, d, v) == 0;
+      };
+      if (std::none_of(mesh.vertices.begin(), mesh.vertices.end(), at_crossing)) return false;
+    }
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -48,11 +77,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   properties::Expect expect;
   expect.kind = properties::Expectation::cdt;
-  // CGAL constructs even representable crossings inexactly (Epick): when it made other Steiner
-  // points than ours, the meshes are certified, not compared.
   if (properties::crossing_rounded(input) || properties::seed_on_constraint(input) ||
       !properties::check(input, *reference, expect).ok() ||
-      reference->vertices.size() != mesh.vertices.size())
+      reference->vertices.size() != mesh.vertices.size() ||
+      !crossings_are_vertices(input, mesh) || !crossings_are_vertices(input, *reference))
     return 0;
   std::vector<properties::Violation> differences;
   try {

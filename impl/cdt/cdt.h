@@ -18,7 +18,9 @@
 //     not exactly on the original segments, so a piece can cross a third segment that the
 //     original did not (a near-crossing bent across by the rounding): that crossing is taken at
 //     the nearest end of the two pieces (it lies within a few ulps of both), and options.warn
-//     names it. With
+//     names it. So is a second crossing of two pieces of a pair that has crossed already (two
+//     straight segments cross once; pieces bent past each other by rounding would otherwise
+//     cross again and again): at most one Steiner point per crossing pair. With
 //     options.allow_steiner false, the first crossing is an InputError naming both segments.
 //     When a rounded point lands exactly on a vertex, that vertex is used (no new point); when
 //     it is within 4 ulps (in both coordinates) of an end of either segment, that end is taken

@@ -52,6 +52,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -133,7 +134,7 @@ class Builder {
     return mesh;
   }
 
- private:
+ protected:  // refine_impl.h (the refinement mode) extends the builder
   // ---- points -----------------------------------------------------------------------------
 
   std::vector<uint32_t> distinct_in_morton_order() {
@@ -516,6 +517,11 @@ class Builder {
     uint32_t a, b, owner;
   };
 
+  // The pairs of input segments (edge_key of their numbers) whose crossing has been made, at a
+  // Steiner point or at a vertex it snapped to: both chains pass through it. Two segments cross
+  // at most once, so a later crossing of their pieces is one the rounding made (cross()).
+  using CrossedPairs = std::unordered_set<uint64_t>;
+
   void insert_segments() {
     std::vector<Piece> pieces;
     const std::size_t n = input_.points.size();
@@ -543,14 +549,15 @@ class Builder {
         warn("dropped " + segment_name(pieces[keyed[k].second].owner) + ", a repeat of " +
              segment_name(pieces[keyed[k - 1].second].owner));
       }
+    CrossedPairs crossed;
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       if (repeat[k]) continue;
       ++stats_.segments;
-      insert_segment(pieces[k]);
+      insert_segment(pieces[k], crossed);
     }
   }
 
-  void insert_segment(Piece first) {
+  void insert_segment(Piece first, CrossedPairs& crossed) {
     work_.clear();
     work_.push_back(first);
     const uint64_t m = input_.segments.size();
@@ -561,7 +568,7 @@ class Builder {
       work_.pop_back();
       if (++steps > limit) fail("inserting " + segment_name(first.owner) +
                                 " ran out of its step budget (pieces)");
-      if (piece.a != piece.b) insert_piece(piece);
+      if (piece.a != piece.b) insert_piece(piece, crossed);
     }
   }
 
@@ -572,7 +579,7 @@ class Builder {
     owner_.try_emplace(edge_key(a, b), owner);
   }
 
-  void insert_piece(const Piece& piece) {
+  void insert_piece(const Piece& piece, CrossedPairs& crossed) {
     const uint32_t a = piece.a, b = piece.b;
     const Point &pa = pts_[a], &pb = pts_[b];
     // The triangle at a whose corner holds the direction to b.
@@ -603,7 +610,7 @@ class Builder {
       if (step > limit) fail("walking along a segment ran out of its step budget");
       const Tri& T = tris_[t];
       const uint32_t x = T.v[next3(e)], y = T.v[prev3(e)];  // x right of a->b, y left
-      if (T.is_fixed(e)) return cross(piece, x, y);
+      if (T.is_fixed(e)) return cross(piece, x, y, crossed);
       crossed_.push_back({x, y});
       const uint32_t u = T.n[e];
       const Tri& U = tris_[u];
@@ -648,9 +655,11 @@ class Builder {
   // an end of either when the rounded point is within kSnapUlps of it in both coordinates (a
   // crossing that close to an end is that end moved by rounding; a new vertex there would only
   // make slivers). Snapping to c or d bends the piece through it; to a or b, the edge.
+  // A Steiner point is made only at the first crossing of two input segments that cross (every
+  // later one is induced, below): at most one per pair of input segments, whatever the rounding.
   static constexpr uint64_t kSnapUlps = 4;
 
-  void cross(const Piece& piece, uint32_t c, uint32_t d) {
+  void cross(const Piece& piece, uint32_t c, uint32_t d, CrossedPairs& crossed) {
     const auto it = owner_.find(edge_key(c, d));
     const uint32_t other = it == owner_.end() ? kNone : it->second;
     const Point &pa = pts_[piece.a], &pb = pts_[piece.b], &pc = pts_[c], &pd = pts_[d];
@@ -668,13 +677,18 @@ class Builder {
       const uint64_t apart = std::max(ulps_apart(x.x, pts_[v].x), ulps_apart(x.y, pts_[v].y));
       if (apart < nearest) nearest = apart, snap = v;
     }
-    // An induced crossing (the input segments do not cross; a piece bent by an earlier rounding
-    // does) lies in the sliver between a piece and its segment: one of the two pieces has an end
-    // within the sliver's width of the other's line, however far along the crossing is. That
-    // end is taken as the crossing, and the other piece bends through it. A new Steiner point
-    // there would bend the other piece in turn: nearly parallel segments then cascade
-    // (7.8·10^5 vertices from 10^3 points before this rule).
-    const bool induced = !originals_cross(piece.owner, other);
+    // An induced crossing (the input segments do not cross, or their crossing is made already;
+    // a piece bent by an earlier rounding crosses anyway) lies in the sliver between a piece and
+    // its segment: one of the two pieces has an end within the sliver's width of the other's
+    // line, however far along the crossing is. That end is taken as the crossing, and the other
+    // piece bends through it. A new Steiner point there would bend the other piece in turn:
+    // nearly parallel segments then cascade (7.8·10^5 vertices from 10^3 points before this
+    // rule; and three nearly parallel segments crossing each other near one point, a subnormal
+    // ulp wide, made a new crossing of the same two pieces at every Steiner point, without end:
+    // corpus/fuzz_cdt/fuzz-54ca95458350ef7a.poly).
+    const uint64_t pair = edge_key(piece.owner, other);
+    const bool again = crossed.count(pair) > 0;
+    const bool induced = again || !originals_cross(piece.owner, other);
     if (snap == kNone && induced) {
       // Distances in doubles, scaled by one power of two so that no product overflows (any
       // finite double is valid input): they only choose; every sign after this is exact.
@@ -696,22 +710,25 @@ class Builder {
         if (!(t < 1)) return std::hypot(w.x - q.x, w.y - q.y);
         return std::abs(dx * (w.y - p.y) - dy * (w.x - p.x)) / std::sqrt(len2);
       };
+      // off_line is finite for any finite input (the scaled coordinates are at most 1 and a
+      // zero length takes the distance to the end), so an induced crossing always snaps.
       double best = std::numeric_limits<double>::infinity();
       for (uint32_t v : {piece.a, piece.b, c, d}) {
         const double off = v == c || v == d ? off_line(v, pa, pb) : off_line(v, pc, pd);
-        if (off < best) best = off, snap = v;
+        if (snap == kNone || off < best) best = off, snap = v;
       }
-      // No finite distance (a degenerate scale): a Steiner point, as for a real crossing.
-      if (snap != kNone)
-        nearest = std::max(ulps_apart(x.x, pts_[snap].x), ulps_apart(x.y, pts_[snap].y));
+      nearest = std::max(ulps_apart(x.x, pts_[snap].x), ulps_apart(x.y, pts_[snap].y));
     }
+    if (!induced) crossed.insert(pair);
     if (snap != kNone) {
       ++stats_.snapped;
       if (induced) ++stats_.induced;
       warn(segment_name(piece.owner) + " and " + segment_name(other) +
-           (induced ? " do not cross, but a piece of one, bent at a rounded intersection, "
-                      "crosses the other"
-                    : " cross") +
+           (again     ? " cross at a vertex already, but a piece of one, bent at a rounded "
+                        "intersection, crosses the other again"
+            : induced ? " do not cross, but a piece of one, bent at a rounded intersection, "
+                        "crosses the other"
+                      : " cross") +
            " within " + std::to_string(nearest) + " ulps of vertex " + std::to_string(snap) +
            ", which is taken as their crossing");
       if (snap == c || snap == d) return split_piece(piece, snap);
@@ -721,8 +738,6 @@ class Builder {
       work_.push_back(piece);
       return;
     }
-    const uint64_t m = input_.segments.size();
-    if (stats_.steiner > 4 * m * m + 64) fail("Steiner points ran out of their budget");
     unfix(c, d);
     pts_.push_back(x);
     vtri_.push_back(kNone);

@@ -224,6 +224,53 @@ TEST_CASE("cdt: crossing segments meet at the rounded intersection", "[impl][cdt
   }
 }
 
+TEST_CASE("cdt: two segments cross once, and a later crossing of their bent pieces snaps",
+          "[impl][cdt]") {
+  // Shrunk from corpus/fuzz_cdt/fuzz-54ca95458350ef7a.poly: segments from near the origin
+  // (subnormal coordinates) to y ≈ -5.5e303, x ≈ 6e-275, nearly parallel, so that along the
+  // stretch where they cross their x differ by less than a subnormal ulp. Every rounded crossing
+  // bends the pieces across each other again; each such repeat made a new Steiner point, in a
+  // column 2041 ulps a step, until the Steiner budget threw (741 points for the fuzzer's input).
+  Input in{{{0, 0x0.0c01fp-1022},
+            {0x0.000401p-1022, 0x0.0003ffp-1022},
+            {0x0.0003ffp-1022, 0x0.0004008p-1022},
+            {0x0.0004p-1022, 0x0.100003fffp-1022},
+            {0x1.00600050004p-911, -0x1.00000d3p+1009},
+            {0x1.005802500003fp-911, -0x1.fffdffc008p+1008},
+            {0x1.8p+1009, -0x1p+1008},
+            {-0x0.000401p-1022, 0x0.17ffe1p-1022},
+            {0x1.00600050004p-910, -0x1p+1009}},
+           {{5, 3}, {2, 4}, {0, 4}, {2, 6}, {1, 7}, {7, 8}},
+           {}};
+  std::size_t crossing_pairs = 0;
+  for (std::size_t i = 0; i < in.segments.size(); ++i)
+    for (std::size_t j = i + 1; j < in.segments.size(); ++j)
+      crossing_pairs += segments_cross(in.points[in.segments[i][0]], in.points[in.segments[i][1]],
+                                       in.points[in.segments[j][0]], in.points[in.segments[j][1]]);
+  REQUIRE(crossing_pairs == 8);
+  for (Kernel k : {Kernel::robust, Kernel::exact}) {
+    std::vector<std::string> warnings;
+    Options o;
+    o.kernel = k;
+    o.warn = [&](const std::string& w) { warnings.push_back(w); };
+    impl::CdtStats stats;
+    Mesh m;
+    REQUIRE_NOTHROW(m = impl::cdt(in, o, &stats));
+    // At most one Steiner point per pair of crossing segments; the repeats snap to an end.
+    CHECK(stats.steiner <= crossing_pairs);
+    CHECK(m.vertices.size() == in.points.size() + stats.steiner);
+    CHECK(std::count_if(warnings.begin(), warnings.end(), [](const std::string& w) {
+            return w.find("crosses the other again") != std::string::npos;
+          }) >= 1);
+    std::set<std::pair<uint32_t, uint32_t>> directed;
+    for (const auto& t : m.triangles) {
+      CHECK(Exact::orient2d(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]) > 0);
+      for (int i = 0; i < 3; ++i) CHECK(directed.insert({t[i], t[(i + 1) % 3]}).second);
+    }
+    CHECK_FALSE(m.triangles.empty());
+  }
+}
+
 TEST_CASE("cdt: --no-steiner rejects a crossing and names both segments", "[impl][cdt]") {
   Input in{{{0, 0}, {4, 0}, {4, 4}, {0, 4.1}}, {{0, 2}, {1, 3}}, {}};
   Options o;
