@@ -98,7 +98,10 @@ std::string evaluate_here(const Subject& subject, const Input& input, bool keep_
       Mesh reference = subject.reference->triangulate(input, reference_options);
       // Other Steiner points (CGAL constructs crossings inexactly, even representable ones):
       // a rounding policy's difference, certified by the checks but not compared.
-      if (!pslg || reference.vertices.size() == mesh.vertices.size())
+      // Nor when a crossing was snapped to a vertex a few ulps away, by either (cdt.h).
+      if (!pslg || (reference.vertices.size() == mesh.vertices.size() &&
+                    properties::crossings_are_vertices(input, mesh) &&
+                    properties::crossings_are_vertices(input, reference)))
         found = properties::same_subdivision(input, mesh, reference);
       if (!found.empty()) {
         // Both cannot be right: a Delaunay subdivision is unique. Say which the checkers blame.
@@ -440,9 +443,12 @@ CampaignResult run_campaign(const CampaignOptions& options) {
   result.shard = options.shard;
   result.shards = options.shards;
   result.impls = options.impls;
+  // By default ours, but not the refiner: Delaunay refinement of every point family (clusters,
+  // subnormal spreads) is a run of its own (`--impl refine`), not part of the quick default.
   if (result.impls.empty() && options.extra.empty())
     for (const auto& impl : implementations())
-      if (impl.kind != ImplKind::peer) result.impls.push_back(impl.name);
+      if (impl.kind != ImplKind::peer && impl.kind != ImplKind::refine)
+        result.impls.push_back(impl.name);
   std::vector<Subject> subjects;
   for (const std::string& name : result.impls) subjects.push_back(make_subject(name, options.kernel));
   for (const Implementation& impl : options.extra) {

@@ -52,7 +52,7 @@ enum class Expectation { dt, cdt, conforming, quality };
 
 struct Expect {
   Expectation kind = Expectation::dt;
-  double min_angle_deg = 0;  // 0 = no bound; otherwise 0 < bound < 180
+  double min_angle_deg = 0;  // 0 = no bound; otherwise 0 < bound < 180 (excuses: check())
   double max_area = 0;       // 0 = no bound
   // PSLGs (as core/options.h): by default, as Triangle without -c, the domain excludes what is
   // reachable from the outside without crossing a segment; with keep_convex_hull it is the whole
@@ -99,9 +99,51 @@ struct Report {
 //                strictly toward its end through vertices within T of it, one of them a Steiner
 //                point (a piece bent at a crossing may also pass input vertices within T);
 //   domain, constrained-delaunay  through those chains (the edges on input segments);
-//   same-subdivision  Steiner points of the two meshes within T of each other are one point.
-// Every other decision is exact with no tolerance. Only Steiner vertices are tested against the
-// tolerance, and only against segments whose bounding box (widened) holds them.
+//   same-subdivision  Steiner points of the two meshes within T of each other are one point;
+//   min-angle    the ends of a rung, and of a corner's edges, (below) lie on their segments
+//                exactly or within T.
+// Every other decision is exact with no tolerance. Apart from those ends (any mesh vertex),
+// only Steiner vertices are tested against the tolerance, and only against segments whose
+// bounding box (widened) holds them.
+//
+// MIN-ANGLE NEAR SMALL INPUT ANGLES. Near an input angle below 60° Ruppert-style refinement
+// cannot promise the bound, so the refiner leaves some skinny triangles there and min-angle
+// excuses exactly those, by this rule (the refiner's and the checker's, shared):
+//   A triangle with an angle below the bound at corner r is excused when the edge (p, q)
+//   opposite r is a rung across a small input angle: there are two input segments
+//   s1 = [a, x1] and s2 = [a, x2] with the common input endpoint a (input point indices after
+//   merging duplicates: the same location), meeting at a at an angle strictly below 60 degrees
+//   (exact, AngleBound compare of the angle x1 a x2 against 60), such that p lies on s1 and q
+//   on s2 (exactly or within the tolerance T above: refinement split points are rounded),
+//   p != a, q != a (locations), and the rung is local: the larger of |ap|, |aq| is at most
+//   twice the smaller (exact: |ap|² <= 4|aq|² and |aq|² <= 4|ap|²). Both orientations (p on
+//   s2, q on s1) are the same rung.
+// Two more clauses, as impl/cdt/refine.h applies the rule:
+//   - the apex may also be where two segments cross (or one ends on the other): a used mesh
+//     vertex a within T of both, which are not on one line; x1 and x2 are then the ends of s1
+//     and s2 on the sides of p and q (the end e with (p - a)·(e - a) > 0, exact; none when
+//     both or neither), so the angle is the one the rung spans, not its supplement;
+//   - the corner r is near the apex: |ar| is at most twice the larger of |ap|, |aq| (exact).
+// And a corner needs no rung when it is the PSLG's own: a corner r below the bound is excused
+// when both triangle edges at r, (r, p) and (r, q), are constraint edges (the traced chains
+// that domain uses; they exist when the mesh is a manifold) on two different input segments not
+// on one line, an edge being on segment s when both its ends lie on s or within T of it. No
+// insertion can widen that angle: no 60° test and no ratio test. A triangle that a rung
+// excuses counts as a rung; the others excused as corners are counted in a note of their own
+// ("min-angle: N triangles below the bound are excused as corners between two input segments
+// at input vertex 0 and crossings of segments at vertex 9 (T = …)").
+// Precisely: one excused corner excuses the triangle (its other corners may be below the bound
+// too: at |ap| = 2|aq| and 20°, the corner at p is about 17.9°); an undecided corner (within
+// 2^-300 of the bound) is excused by the same rule; two segments along one ray (0°: overlapping
+// input) make no wedge, and an angle whose comparison with 60° is undecided is not strictly
+// below it. The excuse applies only where segments count (every kind but dt) and there are some:
+// the input's, and for conforming and quality also the hull edges that check() adds as
+// segments (check.cpp), so a hull corner below 60° is a small input angle too. Each excused
+// triangle is counted in a note ("min-angle: N triangles below the bound are excused as rungs
+// across input angles below 60° at input vertices 3, 17 and crossings of segments at vertices
+// 52 (T = …)"), never a violation; a triangle below the bound that is not excused is a
+// violation, with the same reason as ever. The cost is nothing until a triangle needs an
+// excuse, then a segment index once and a few exact tests per such triangle (quality.cpp).
 // Each property reports at most 100 violations, then one summary violation counting the rest.
 // std::invalid_argument for a bound out of range (min-angle outside (0, 180), max-area < 0).
 Report check(const Input& input, const Mesh& mesh, const Expect& expect);
@@ -153,6 +195,12 @@ bool crossing_rounded(const Input& input);
 // and two correct meshes may differ (Triangle's and CGAL's locate both pick one); the domain
 // check accepts either. Compared only without such seeds.
 bool seed_on_constraint(const Input& input);
+
+// Whether every crossing of two input segments is a vertex of the mesh, exactly (nothing is
+// constructed: a point on both lines is their one common point). False when some crossing is no
+// pair of doubles. A triangulator that snapped a crossing to a vertex a few ulps away (cdt.h)
+// made a mesh that is certified but not comparable with another implementation's.
+bool crossings_are_vertices(const Input& input, const Mesh& mesh);
 
 // "dt" | "cdt" | "conforming" | "quality"; std::invalid_argument otherwise.
 Expectation parse_expectation(std::string_view text);

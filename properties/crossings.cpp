@@ -7,6 +7,7 @@
 
 #include "oracle/exact.h"
 #include "properties/check.h"
+#include "properties/input_points.h"
 
 namespace circumspect::properties {
 
@@ -78,6 +79,21 @@ bool seed_on_constraint(const Input& input) {
     }
   }
   return false;
+}
+
+bool crossings_are_vertices(const Input& input, const Mesh& mesh) {
+  std::vector<Point> at = mesh.vertices;
+  std::sort(at.begin(), at.end(), detail::lex_less);
+  return !any_crossing(input, [&](const Point& a, const Point& b, const Point& c, const Point& d) {
+    // The candidate of crossing_rounded; when it is on both lines it is the crossing (their one
+    // common point), else the crossing is no pair of doubles and no vertex can be it.
+    const double oa = (d.x - c.x) * (a.y - c.y) - (d.y - c.y) * (a.x - c.x);
+    const double ob = (d.x - c.x) * (b.y - c.y) - (d.y - c.y) * (b.x - c.x);
+    const Point x{(oa * b.x - ob * a.x) / (oa - ob), (oa * b.y - ob * a.y) / (oa - ob)};
+    if (!std::isfinite(x.x) || !std::isfinite(x.y)) return true;
+    if (oracle::orient2d(a, b, x) != 0 || oracle::orient2d(c, d, x) != 0) return true;
+    return !std::binary_search(at.begin(), at.end(), x, detail::lex_less);
+  });
 }
 
 }  // namespace circumspect::properties

@@ -39,27 +39,6 @@ using namespace circumspect;
 constexpr std::size_t kMaxPoints = fuzz::kCdtTargetMaxPoints;
 constexpr std::size_t kMaxSegments = fuzz::kCdtTargetMaxSegments;
 
-// Whether every crossing of two input segments (interiors meeting in one point) is a vertex of
-// the mesh: a vertex on both lines, exactly, is their one common point, so nothing is
-// constructed. O(m² · V), small at the target's bounds.
-bool crossings_are_vertices(const Input& input, const Mesh& mesh) {
-  const auto& p = input.points;
-  for (std::size_t s = 0; s < input.segments.size(); ++s) {
-    const Point &a = p[input.segments[s][0]], &b = p[input.segments[s][1]];
-    for (std::size_t t = s + 1; t < input.segments.size(); ++t) {
-      const Point &c = p[input.segments[t][0]], &d = p[input.segments[t][1]];
-      if (oracle::orient2d(a, b, c) * oracle::orient2d(a, b, d) >= 0 ||
-          oracle::orient2d(c, d, a) * oracle::orient2d(c, d, b) >= 0)
-        continue;
-      auto at_crossing = [&](const Point& v) {
-        return oracle::orient2d(a, b, v) == 0 && oracle::orient2d(c, d, v) == 0;
-      };
-      if (std::none_of(mesh.vertices.begin(), mesh.vertices.end(), at_crossing)) return false;
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -80,7 +59,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (properties::crossing_rounded(input) || properties::seed_on_constraint(input) ||
       !properties::check(input, *reference, expect).ok() ||
       reference->vertices.size() != mesh.vertices.size() ||
-      !crossings_are_vertices(input, mesh) || !crossings_are_vertices(input, *reference))
+      !properties::crossings_are_vertices(input, mesh) ||
+      !properties::crossings_are_vertices(input, *reference))
     return 0;
   std::vector<properties::Violation> differences;
   try {

@@ -300,3 +300,27 @@ TEST_CASE("seed_on_constraint: seeds on input points or segments", "[properties]
   CHECK_FALSE(seed_on_constraint(Input{p, {{0, 2}}, {{1, 2}}}));  // off both
   CHECK_FALSE(seed_on_constraint(Input{p, {{0, 2}}, {{5, 5}}}));  // on the line, past the end
 }
+
+TEST_CASE("crossings_are_vertices: every crossing a mesh vertex, exactly", "[properties][crossings]") {
+  // (0,0)-(2,2) and (0,2)-(2,0) cross at (1,1), a pair of doubles.
+  Input in;
+  in.points = {{0, 0}, {2, 2}, {0, 2}, {2, 0}};
+  in.segments = {{0, 1}, {2, 3}};
+  Mesh with;
+  with.vertices = in.points;
+  with.vertices.push_back({1, 1});
+  CHECK(properties::crossings_are_vertices(in, with));
+  Mesh snapped = with;
+  snapped.vertices.back() = {1, std::nextafter(1.0, 2.0)};  // taken an ulp away
+  CHECK_FALSE(properties::crossings_are_vertices(in, snapped));
+  // No crossing (touching at an end is none): nothing to be a vertex.
+  in.segments = {{0, 1}, {1, 3}};
+  CHECK(properties::crossings_are_vertices(in, snapped));
+  // A crossing that is no pair of doubles: no vertex can be it.
+  in.points = {{0, 0}, {3, 1}, {0, 1}, {2, 0}};  // they cross at (6/5, 2/5)
+  in.segments = {{0, 1}, {2, 3}};
+  Mesh any;
+  any.vertices = in.points;
+  any.vertices.push_back({1.2, 0.4});
+  CHECK_FALSE(properties::crossings_are_vertices(in, any));
+}
