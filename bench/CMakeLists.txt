@@ -20,3 +20,7 @@ circumspect_warnings(bench_triangulate)
 add_executable(bench_cdt cdt_bench.cpp)
 target_link_libraries(bench_cdt PRIVATE circumspect::registry circumspect::impl_cdt circumspect::properties circumspect::fuzz)
 circumspect_warnings(bench_cdt)
+
+add_executable(bench_refine refine_bench.cpp)
+target_link_libraries(bench_refine PRIVATE circumspect::registry circumspect::impl_cdt circumspect::properties circumspect::campaign)
+circumspect_warnings(bench_refine)

@@ -29,6 +29,9 @@ void add_triangulate(CLI::App& app, cli::TriangulateArgs& args) {
       ->check(CLI::Range(0.0, 60.0));
   cmd->add_option("--max-area", args.options.max_area, "refinement: largest triangle area")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-steiner", args.options.max_steiner,
+                  "refinement: stop cleanly after adding this many points")
+      ->capture_default_str();
   cmd->add_flag("--convex-hull", args.options.keep_convex_hull,
                 "constrained: keep the exterior (the whole convex hull minus the holes)");
   cmd->add_flag("--no-steiner", args.no_steiner,

@@ -76,6 +76,19 @@ foreach(target fuzz_cdt fuzz_cdt_differential)
     DEFINES CIRCUMSPECT_FUZZ_IMPL="${circumspect_fuzz_cdt_impl}")
 endforeach()
 
+# fuzz_refine: `refine` called directly (impl/cdt/refine.h), for its RefineStats: whether it
+# stopped at its Steiner budget decides which bounds the quality check holds it to. Its own
+# custom mutator (bounds byte + the PSLG mutator) exists only with libFuzzer.
+if(TARGET circumspect::impl_cdt)
+  set(circumspect_refine_defines "")
+  if(CIRCUMSPECT_LIBFUZZER)
+    set(circumspect_refine_defines CIRCUMSPECT_FUZZ_REFINE_MUTATOR)
+  endif()
+  circumspect_fuzz_target(fuzz_refine SOURCES targets/fuzz_refine.cpp
+    DEPS circumspect::impl_cdt circumspect::properties
+    DEFINES ${circumspect_refine_defines})
+endif()
+
 # `fuzz_targets` builds every target in either mode.
 add_custom_target(fuzz_targets)
 add_dependencies(fuzz_targets ${CIRCUMSPECT_FUZZ_TARGETS})

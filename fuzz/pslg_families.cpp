@@ -488,6 +488,159 @@ Input star_polygon(std::size_t n, uint64_t seed) {
   return shuffled(std::move(b.in), s);
 }
 
+// --- Inputs that refinement finds hard: small input angles, slivers, tiny features ---------
+// Each is a closed domain (loops of segments around it), so that the default carving, which
+// removes what is reachable from outside, leaves something to refine. Directions are rounded
+// (cos, sin), so the angles they promise hold to within rounding (about 1e-14 degrees); the
+// promises that need exactness (no contacts, points on one line) use exact coordinates.
+
+constexpr double kDegree = M_PI / 180;
+
+// Closed fans in cells of side 64: per cell an apex at the cell's centre and 2 … 6 arms of one
+// length L in [16, 28), each arm's direction the previous one's turned by an angle drawn from
+// [1°, 50°] (at most 250° in all), the arm ends joined by a rim. A fan is a polygon cut into
+// isosceles triangles with apex angles of 1° … 50°; the rim meets the arms at base angles of
+// at least 65°, so the only angles below 60° between segments are at the apexes. n: the points,
+// about n/4 fans (k + 1 points for k arms); the 1 or 2 points left over, and all of them below
+// n = 3, sit near a cell corner, outside every fan (at least 41 from a centre).
+Input sharp_fans(std::size_t n, uint64_t seed) {
+  Stream s(seed);
+  Builder b;
+  const std::size_t m = cells_for(std::max<std::size_t>(1, n / 3));
+  std::size_t c = 0;
+  for (; n - b.size() >= 3; ++c) {  // at most n/3 fans: the m·m cells suffice
+    const auto arms = std::min<std::size_t>(std::size_t(s.between(2, 6)), n - b.size() - 1);
+    const Point apex{double(64 * (c / m) + 32), double(64 * (c % m) + 32)};
+    const double length = 16 + 12 * s.unit();
+    double angle = 2 * M_PI * s.unit();
+    const uint32_t a = b.point(apex);
+    for (std::size_t k = 0; k < arms; ++k) {
+      if (k > 0) angle += (1 + 49 * s.unit()) * kDegree;
+      const uint32_t end =
+          b.point({apex.x + length * std::cos(angle), apex.y + length * std::sin(angle)});
+      b.segment(a, end);
+      if (k > 0) b.segment(end - 1, end);  // the rim, from the previous arm's end
+    }
+  }
+  const std::size_t corner = c % (m * m);
+  for (double k = 0; b.size() < n; ++k)
+    b.point({double(64 * (corner / m) + 2), double(64 * (corner % m) + 2) + k});
+  return shuffled(std::move(b.in), s);
+}
+
+// A polygon of n vertices with 1 … 3 sharp spikes (at most n/3): vertex i at angle
+// θ0 + 2πi/n, on the unit circle except the spike tips, which lie further out on their own
+// ray, where the angle between the edges to their two neighbours (both on the circle) is drawn
+// from [1°, 20°]. Tips are at least 3 apart along the loop, so no vertex neighbours two. The
+// polygon is star-shaped about the origin (angles strictly increasing, every gap below π), so
+// it is simple; every angle other than a tip's is at least 60° (a regular polygon's, or beside
+// a tip, more). Below n = 3: points on the unit circle, no segments.
+Input spiky_polygon(std::size_t n, uint64_t seed) {
+  Stream s(seed);
+  Builder b;
+  const double start = 2 * M_PI * s.unit(), step = 2 * M_PI / double(std::max<std::size_t>(n, 1));
+  std::vector<bool> tip(n, false);
+  std::vector<std::size_t> tips;
+  const std::size_t want = std::min<std::size_t>(std::size_t(1 + s.below(3)), n / 3);
+  for (int tries = 0; tips.size() < want && tries < 64; ++tries) {
+    const auto i = std::size_t(s.below(n));
+    bool apart = true;
+    for (std::size_t j : tips) {
+      const std::size_t d = i > j ? i - j : j - i;
+      apart = apart && std::min(d, n - d) >= 3;
+    }
+    if (apart) tips.push_back(i), tip[i] = true;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = start + double(i) * step;
+    double r = 1;
+    // Neighbours at angles ±step on the unit circle; a tip at radius r sees them under
+    // α = 2·atan(sin(step) / (r − cos(step))).
+    if (tip[i]) r = std::cos(step) + std::sin(step) / std::tan((1 + 19 * s.unit()) * kDegree / 2);
+    b.point({r * std::cos(angle), r * std::sin(angle)});
+  }
+  if (n >= 3)
+    for (uint32_t i = 0; i < n; ++i) b.segment(i, uint32_t((i + 1) % n));
+  return shuffled(std::move(b.in), s);
+}
+
+// A long thin rectangle [0, A] × [0, 1] or triangle (0, 0), (A, 0), (tA, 1) with t in
+// [1/4, 3/4], A drawn from [8, 1000) (log-uniform), maybe turned upright (x and y swapped). The
+// n points all lie on its boundary, which is one loop of segments: the corners, then extra
+// vertices spread along the long sides (only along the base, y = 0, for the triangle), exactly
+// on them, since those sides are axis-parallel. n = 3 is a triangle; below, the first corners
+// and no segments.
+Input thin_sliver(std::size_t n, uint64_t seed) {
+  Stream s(seed);
+  Builder b;
+  const double length = 8 * std::pow(125.0, s.unit());
+  const bool triangle = n == 3 || s.coin(), upright = s.coin();
+  // `count` abscissas strictly inside (0, length), increasing.
+  auto along = [&](std::size_t count) {
+    std::vector<double> xs(count);
+    for (std::size_t j = 0; j < count; ++j)
+      xs[j] = length * (double(j) + 0.25 + 0.5 * s.unit()) / double(count);
+    return xs;
+  };
+  std::vector<Point> loop;
+  if (n >= 3) {
+    const std::size_t extra = n - (triangle ? 3 : 4);
+    const std::size_t bottom = triangle ? extra : std::size_t(s.below(extra + 1));
+    loop.push_back({0, 0});
+    for (double x : along(bottom)) loop.push_back({x, 0});
+    loop.push_back({length, 0});
+    if (triangle) {
+      loop.push_back({length * (0.25 + 0.5 * s.unit()), 1});
+    } else {
+      loop.push_back({length, 1});
+      std::vector<double> top = along(extra - bottom);
+      for (auto x = top.rbegin(); x != top.rend(); ++x) loop.push_back({*x, 1});
+      loop.push_back({0, 1});
+    }
+  } else {
+    const std::vector<Point> corners = {{0, 0}, {length, 0}};
+    loop.assign(corners.begin(), corners.begin() + std::ptrdiff_t(n));
+  }
+  for (const Point& p : loop) b.point(upright ? Point{p.y, p.x} : p);
+  if (n >= 3)
+    for (uint32_t i = 0; i < n; ++i) b.segment(i, uint32_t((i + 1) % n));
+  return shuffled(std::move(b.in), s);
+}
+
+// The unit square (a loop of its four sides) with a cluster of short segments of length 1e-4
+// near one of its corners: segment i in cell i of a k × k block of cells of side 4e-4 that
+// starts 1e-3 from the corner, at a random direction, its midpoint within 1e-4 of the cell's
+// centre, so that no two meet (they stay 5e-5 inside their cells). Features four orders of
+// magnitude apart. n: 4 corners and (n − 4)/2 short segments, one more point alone in the next
+// cell when n is odd; below n = 4 no square, only the cluster.
+Input tiny_features(std::size_t n, uint64_t seed) {
+  Stream s(seed);
+  Builder b;
+  const bool flip_x = s.coin(), flip_y = s.coin();  // which corner
+  auto at_corner = [&](const Point& p) {
+    return Point{flip_x ? 1 - p.x : p.x, flip_y ? 1 - p.y : p.y};
+  };
+  if (n >= 4) {
+    for (const Point& p : {Point{0, 0}, Point{1, 0}, Point{1, 1}, Point{0, 1}}) b.point(p);
+    for (uint32_t i = 0; i < 4; ++i) b.segment(i, (i + 1) % 4);
+  }
+  const std::size_t count = (n - b.size()) / 2;
+  const std::size_t k = cells_for(count + 1);
+  constexpr double kCell = 4e-4, kOffset = 1e-3, kHalf = 5e-5;
+  auto centre = [&](std::size_t i) {
+    return Point{kOffset + kCell * (double(i / k) + 0.5) + 2e-4 * (s.unit() - 0.5),
+                 kOffset + kCell * (double(i % k) + 0.5) + 2e-4 * (s.unit() - 0.5)};
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    const Point c = centre(i);
+    const double angle = 2 * M_PI * s.unit(), dx = kHalf * std::cos(angle), dy = kHalf * std::sin(angle);
+    const uint32_t a = b.point(at_corner({c.x - dx, c.y - dy}));
+    b.segment(a, b.point(at_corner({c.x + dx, c.y + dy})));
+  }
+  if (b.size() < n) b.point(at_corner(centre(count)));
+  return shuffled(std::move(b.in), s);
+}
+
 }  // namespace
 
 std::vector<Family> pslg_families() {
@@ -513,6 +666,14 @@ std::vector<Family> pslg_families() {
       {"pslg-crack", "square with slits from the boundary and cracks inside", crack, true},
       {"pslg-star-polygon", "simple star-shaped polygon of n vertices with random radii",
        star_polygon, true},
+      {"pslg-sharp-fans", "closed fans of arms 1-50 degrees apart: small input angles at the apex",
+       sharp_fans, true},
+      {"pslg-spiky-polygon", "polygon on the unit circle with 1-3 spikes of 1-20 degrees",
+       spiky_polygon, true},
+      {"pslg-thin-sliver", "thin rectangle or triangle of aspect 8-1000, vertices on its sides",
+       thin_sliver, true},
+      {"pslg-tiny-features", "unit square with a cluster of 1e-4 segments near one corner",
+       tiny_features, true},
   };
 }
 

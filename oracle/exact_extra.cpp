@@ -62,6 +62,13 @@ int compare_distances(const Point& p, const Point& a, const Point& b) {
   return diff.sign();
 }
 
+int compare_twice_distance(const Point& a, const Point& p, const Point& q) {
+  auto v = detail::to_common_integers<6>({a.x, a.y, p.x, p.y, q.x, q.y});
+  cpp_int px = v[2] - v[0], py = v[3] - v[1], qx = v[4] - v[0], qy = v[5] - v[1];
+  cpp_int diff = px * px + py * py - 4 * (qx * qx + qy * qy);
+  return diff.sign();
+}
+
 namespace {
 
 cpp_int cross(const cpp_int& ax, const cpp_int& ay, const cpp_int& bx, const cpp_int& by) {

@@ -24,6 +24,11 @@ bool segments_intersect(const Point& p, const Point& q, const Point& r, const Po
 // sign(|p - a|² - |p - b|²): -1 when p is strictly nearer a than b (exact).
 int compare_distances(const Point& p, const Point& a, const Point& b);
 
+// sign(|p - a| - 2·|q - a|), decided as the sign of |p - a|² - 4·|q - a|² (exact; the factor 4
+// is applied in integers, so nothing overflows or rounds). The locality of a rung in min-angle's
+// excuse (properties/check.h): |ap| <= 2|aq| is compare_twice_distance(a, p, q) <= 0.
+int compare_twice_distance(const Point& a, const Point& p, const Point& q);
+
 // --- The tolerance for constructed points -------------------------------------------------
 // DESIGN.md: constructed points are the only inexact step, and a check involving one states
 // its tolerance. This is the one tolerance the checkers grant: a Steiner point at the crossing

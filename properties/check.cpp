@@ -3,9 +3,11 @@
 #include "properties/check.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "properties/checkers.h"
+#include "properties/input_points.h"
 
 namespace circumspect::properties {
 namespace {
@@ -63,9 +65,27 @@ void run_global_witness(Context& ctx, detail::Violations& out) {
   }
 }
 
+// A refiner protects the domain's hull edges like segments (they are its boundary when the
+// exterior is kept or there are no segments) and splits them at rounded points: for the
+// conforming and quality kinds those hull edges are checked as segments too, numbered after
+// the input's own (check.h).
+std::optional<Input> with_hull_segments(const Input& input, const Expect& expect) {
+  if (expect.kind != Expectation::quality && expect.kind != Expectation::conforming) return {};
+  if (!expect.keep_convex_hull && !input.segments.empty()) return {};
+  const detail::InputPoints info = detail::analyze_points(input.points);
+  if (!info.finite || info.collinear) return {};
+  const std::vector<uint32_t> hull = detail::convex_hull(input.points, info);
+  Input augmented = input;
+  for (std::size_t k = 0; k < hull.size(); ++k)
+    augmented.segments.push_back({hull[k], hull[(k + 1) % hull.size()]});
+  return augmented;
+}
+
 }  // namespace
 
-Report check(const Input& input, const Mesh& mesh, const Expect& expect) {
+Report check(const Input& original, const Mesh& mesh, const Expect& expect) {
+  const std::optional<Input> augmented = with_hull_segments(original, expect);
+  const Input& input = augmented ? *augmented : original;
   if (expect.min_angle_deg != 0 && !(expect.min_angle_deg > 0 && expect.min_angle_deg < 180))
     throw std::invalid_argument("min-angle bound must lie strictly between 0 and 180 degrees");
   if (!(expect.max_area >= 0) || !std::isfinite(expect.max_area))

@@ -31,6 +31,7 @@
 #include <optional>
 
 #include "oracle/exact.h"
+#include "oracle/exact_extra.h"
 #include "properties/boundary.h"
 #include "properties/checkers.h"
 #include "properties/constraints.h"
@@ -205,6 +206,31 @@ bool seeded(const Context& ctx, const std::vector<Point>& region) {
   return false;
 }
 
+// A boundary run no farther than the tolerance from the hull: each edge (run[j], run[j+1]) has
+// both ends within T of one edge of `side` (side[i] to side[i+1]). The T-neighbourhood of a
+// segment is convex, so the region between the run and the side then lies within T of the hull
+// boundary: a refiner's split points on a hull edge, rounded to either side of it, and not a
+// region left out (the constraints check admits those points within the same T).
+bool within_tolerance_of_hull(const std::vector<Point>& run, const std::vector<Point>& side) {
+  for (std::size_t j = 0; j + 1 < run.size(); ++j) {
+    bool near = false;
+    for (std::size_t i = 0; i + 1 < side.size() && !near; ++i)
+      near = oracle::within_tolerance(side[i], side[i + 1], run[j]) &&
+             oracle::within_tolerance(side[i], side[i + 1], run[j + 1]);
+    if (!near) return false;
+  }
+  return true;
+}
+
+// The pocket polygon of pocket() split into its run (poly[0 … m]) and its hull side (poly[m] …
+// back to poly[0]).
+bool tolerance_sliver(const std::vector<Point>& poly, std::size_t m) {
+  const std::vector<Point> run(poly.begin(), poly.begin() + static_cast<std::ptrdiff_t>(m) + 1);
+  std::vector<Point> side(poly.begin() + static_cast<std::ptrdiff_t>(m), poly.end());
+  side.push_back(poly[0]);
+  return within_tolerance_of_hull(run, side);
+}
+
 // Original numbers of the triangles along m cycle edges from `first`.
 std::vector<uint32_t> run_triangles(const Context& ctx, const Cycle& cy, std::size_t first,
                                     std::size_t m) {
@@ -216,10 +242,20 @@ std::vector<uint32_t> run_triangles(const Context& ctx, const Cycle& cy, std::si
 
 // A counter-clockwise cycle that touches the hull nowhere: the region between is exterior if
 // carving and some hull edge is not on a segment; otherwise it needs a seed outside the cycle.
-void check_floating(Context& ctx, const Cycle& cy, Violations& out) {
+void check_floating(Context& ctx, const Cycle& cy, Violations& out, std::size_t& slivers) {
   std::vector<Point> hull_poly;
   for (uint32_t v : ctx.hull()) hull_poly.push_back(ctx.at(v));
   if (carving(ctx) && open_to_outside(ctx, hull_poly, 0)) return;
+  // Within tolerance of the hull all round (every hull edge split at points rounded outward or
+  // inward): a sliver, not a region left out.
+  std::vector<Point> ring, closed = hull_poly;
+  for (std::size_t j = 0; j <= cy.vertices.size(); ++j)
+    ring.push_back(ctx.lp(cy.vertices[j % cy.vertices.size()]));
+  if (!hull_poly.empty()) closed.push_back(hull_poly.front());
+  if (closed.size() > 2 && within_tolerance_of_hull(ring, closed)) {
+    ++slivers;
+    return;
+  }
   for (const Point& s : ctx.input.holes) {
     bool on_c = false, on_h = false;
     int wc = winding(ctx.lpoints(), cy, s, on_c);
@@ -234,12 +270,13 @@ void check_floating(Context& ctx, const Cycle& cy, Violations& out) {
 // (3), pockets: each maximal run of non-hull edges of a counter-clockwise cycle.
 void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hull,
                    const std::vector<int>& orientation, Violations& out) {
+  std::size_t slivers = 0;
   for (std::size_t c = 0; c < ctx.cycles.size(); ++c) {
     const Cycle& cy = ctx.cycles[c];
     const std::size_t k = cy.vertices.size();
     if (orientation[c] <= 0) continue;
     if (std::none_of(on_hull[c].begin(), on_hull[c].end(), [](uint8_t b) { return b; })) {
-      check_floating(ctx, cy, out);
+      check_floating(ctx, cy, out, slivers);
       continue;
     }
     for (std::size_t first = 0; first < k; ++first) {
@@ -250,6 +287,10 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
       std::vector<Point> poly = pocket(ctx, cy, first, last);
       if (carving(ctx) && open_to_outside(ctx, poly, m)) continue;
       if (seeded(ctx, poly)) continue;
+      if (tolerance_sliver(poly, m)) {
+        ++slivers;
+        continue;
+      }
       std::vector<uint32_t> verts;
       for (std::size_t j = 0; j <= m; ++j) verts.push_back(ctx.vid(cy.vertices[(first + j) % k]));
       out.add(kDomain, run_triangles(ctx, cy, first, m), verts,
@@ -258,6 +299,11 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
                   " holds no hole seed");
     }
   }
+  if (slivers)
+    ctx.notes.push_back("domain: " + std::to_string(slivers) +
+                        " pockets between the hull and the boundary lie within tolerance of the "
+                        "hull (rounded points on hull edges; " + std::string(oracle::kToleranceText) +
+                        ")");
 }
 
 // (3), holes: the region inside each clockwise cycle must be the innermost cycle around a seed.

@@ -89,7 +89,8 @@ bool at_crossing(const Context& ctx, const SegmentIndex& index, const Point& p) 
 
 // Steiner points: none for dt; for cdt only at crossings of input segments (used, or in a hole
 // as an input point may be: a crossing inside a hole is removed with it); for conforming and
-// quality anywhere, but used. Wherever allowed, not at an existing location.
+// quality anywhere, used, or unused at a crossing in a hole. Wherever allowed, not at an
+// existing location.
 void check_steiner_points(Context& ctx, Violations& out) {
   const std::size_t n = ctx.input.points.size(), V = ctx.mesh.vertices.size();
   const bool allowed = ctx.steiner_allowed || ctx.steiner_at_crossings;
@@ -106,9 +107,15 @@ void check_steiner_points(Context& ctx, Violations& out) {
                   std::string(expectation_name(ctx.expect.kind)) + " allows none)");
       continue;
     }
-    const bool hidden = ctx.steiner_at_crossings && std::isfinite(p.x) && std::isfinite(p.y) &&
-                        uncovered(ctx, p);
-    if (!ctx.used[v] && !hidden) {
+    // Unused only where a crossing's point may be: uncovered, at a crossing (a refiner starts
+    // from the CDT, whose crossings inside holes are removed with them).
+    auto hidden = [&] {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !uncovered(ctx, p)) return false;
+      if (ctx.steiner_at_crossings) return true;  // at_crossing is checked below
+      if (!index) index.emplace(ctx.input, ctx.points.rep);
+      return at_crossing(ctx, *index, p);
+    };
+    if (!ctx.used[v] && !hidden()) {
       out.add(kVertices, {}, {v}, "Steiner vertex " + ctx.num(v) + " is used by no triangle");
       continue;
     }

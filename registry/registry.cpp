@@ -2,6 +2,7 @@
 
 #include "impl/bowyer_watson/bowyer_watson.h"
 #include "impl/cdt/cdt.h"
+#include "impl/cdt/refine.h"
 #include "impl/dnc/dnc.h"
 #include "impl/flip/flip.h"
 #include "impl/lift/lift.h"
@@ -38,6 +39,10 @@ const std::vector<Implementation>& implementations() {
        "constrained Delaunay of a PSLG: Lawson insertion, Sloan's segment flips, Steiner points "
        "at crossings, holes eaten (--kernel, --convex-hull, --no-steiner)",
        [](const Input& in, const Options& o) { return impl::cdt(in, o); }, "cdt"},
+      {"refine", ImplKind::refine,
+       "Delaunay refinement of the cdt mesh: Ruppert with off-centres and concentric shells "
+       "(--min-angle, --max-area, --max-steiner, --convex-hull)",
+       [](const Input& in, const Options& o) { return impl::refine(in, o); }, "quality"},
       {"cgal", ImplKind::peer,
        "CGAL Delaunay_triangulation_2, exact predicates inexact constructions kernel",
        [](const Input& in, const Options&) { return oracle::cgal_delaunay(in); }},

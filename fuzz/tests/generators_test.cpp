@@ -336,3 +336,186 @@ TEST_CASE("PSLG families: the benchmark's sizes generate, with their segment cou
   Input star = make("pslg-star-polygon", 100000, 1);
   CHECK(star.segments.size() == 100000);
 }
+
+// --- PSLG families for refinement: small angles, slivers, tiny features --------------------
+// Angles are measured in doubles (the families promise them up to rounding); contacts, points
+// on lines and loops are exact.
+namespace {
+
+constexpr double kSlack = 1e-9;  // degrees: far above rounding, far below any promised margin
+
+// The angle at v between the directions to p and q, in degrees.
+double angle_deg(const Point& v, const Point& p, const Point& q) {
+  double ux = p.x - v.x, uy = p.y - v.y, wx = q.x - v.x, wy = q.y - v.y;
+  return std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / M_PI;
+}
+
+// Per point, the other ends of its segments.
+std::vector<std::vector<uint32_t>> neighbours(const Input& in) {
+  std::vector<std::vector<uint32_t>> out(in.points.size());
+  for (const Segment& s : in.segments) {
+    out[s[0]].push_back(s[1]);
+    out[s[1]].push_back(s[0]);
+  }
+  return out;
+}
+
+// Whether the segments form one loop through every point: each point of degree 2, and walking
+// from point 0 returns to it after visiting all.
+bool one_loop(const Input& in) {
+  auto next = neighbours(in);
+  if (in.points.empty() || in.segments.size() != in.points.size()) return false;
+  for (const auto& list : next)
+    if (list.size() != 2) return false;
+  uint32_t previous = 0, at = next[0][0];
+  std::size_t steps = 1;
+  while (at != 0 && steps <= in.points.size()) {
+    uint32_t go = next[at][0] == previous ? next[at][1] : next[at][0];
+    previous = at, at = go, ++steps;
+  }
+  return at == 0 && steps == in.points.size();
+}
+
+// Around point v, the angles between its segments taken in angular order, without the largest
+// gap (for a fan apex: the gaps between consecutive arms).
+std::vector<double> inner_gaps(const Input& in, uint32_t v, const std::vector<uint32_t>& ends) {
+  std::vector<double> dir;
+  for (uint32_t e : ends)
+    dir.push_back(std::atan2(in.points[e].y - in.points[v].y, in.points[e].x - in.points[v].x) *
+                  180 / M_PI);
+  std::sort(dir.begin(), dir.end());
+  std::vector<double> gaps;
+  for (std::size_t k = 0; k < dir.size(); ++k)
+    gaps.push_back(k + 1 < dir.size() ? dir[k + 1] - dir[k] : dir[0] + 360 - dir[k]);
+  gaps.erase(std::max_element(gaps.begin(), gaps.end()));
+  return gaps;
+}
+
+}  // namespace
+
+TEST_CASE("PSLG families for refinement: closed fans with small angles only at the apex",
+          "[fuzz][generators]") {
+  double smallest = 360, largest = 0;
+  for (std::size_t n : {3, 4, 5, 7, 12, 31, 100, 1000})
+    for (uint64_t seed : {1, 2, 3}) {
+      Input in = make("pslg-sharp-fans", n, seed);
+      INFO("n = " << n << ", seed " << seed);
+      CHECK(contacts(in) == 0);
+      auto ends = neighbours(in);
+      std::size_t apexes = 0, arms = 0, alone = 0;
+      for (uint32_t v = 0; v < n; ++v) {
+        if (ends[v].empty()) ++alone;
+        if (ends[v].size() < 2) continue;
+        double least = 180;
+        for (std::size_t i = 0; i < ends[v].size(); ++i)
+          for (std::size_t j = i + 1; j < ends[v].size(); ++j)
+            least = std::min(least, angle_deg(in.points[v], in.points[ends[v][i]], in.points[ends[v][j]]));
+        if (least >= 60) {
+          CHECK(least >= 65 - kSlack);  // a rim vertex: the base angles of isosceles triangles
+          CHECK(ends[v].size() <= 3);
+          continue;
+        }
+        ++apexes;
+        arms += ends[v].size();
+        CHECK(ends[v].size() <= 6);
+        for (double gap : inner_gaps(in, v, ends[v])) {
+          CHECK(gap >= 1 - kSlack);
+          CHECK(gap <= 50 + kSlack);
+          smallest = std::min(smallest, gap), largest = std::max(largest, gap);
+        }
+      }
+      CHECK(apexes >= 1);
+      CHECK(alone <= 2);
+      CHECK(n == apexes + arms + alone);                  // a fan of k arms: k + 1 points
+      CHECK(in.segments.size() == 2 * arms - apexes);     // k arms and k − 1 rim segments
+    }
+  CHECK(smallest < 3);  // the draws cover [1°, 50°]
+  CHECK(largest > 45);
+}
+
+TEST_CASE("PSLG families for refinement: a simple polygon with 1-3 sharp spikes",
+          "[fuzz][generators]") {
+  for (std::size_t n : {3, 4, 5, 6, 9, 40, 1000})
+    for (uint64_t seed : {1, 2, 3, 4}) {
+      Input in = make("pslg-spiky-polygon", n, seed);
+      INFO("n = " << n << ", seed " << seed);
+      REQUIRE(one_loop(in));
+      CHECK(contacts(in) == 0);
+      CHECK(ray_crossings(in, {0, 0}) == 1);
+      auto ends = neighbours(in);
+      std::size_t spikes = 0;
+      for (uint32_t v = 0; v < n; ++v) {
+        double angle = angle_deg(in.points[v], in.points[ends[v][0]], in.points[ends[v][1]]);
+        if (angle < 60 - kSlack) {
+          ++spikes;
+          CHECK(angle >= 1 - kSlack);
+          CHECK(angle <= 20 + kSlack);
+          // A tip lies outside the unit circle, its neighbours on it.
+          CHECK(std::hypot(in.points[v].x, in.points[v].y) > 1);
+        }
+      }
+      CHECK(spikes >= 1);
+      CHECK(spikes <= std::min<std::size_t>(3, n / 3));
+    }
+}
+
+TEST_CASE("PSLG families for refinement: thin slivers of aspect 8 to 1000", "[fuzz][generators]") {
+  std::size_t triangles = 0, rectangles = 0;
+  for (std::size_t n : {3, 4, 5, 8, 100, 1000})
+    for (uint64_t seed : {1, 2, 3, 4, 5, 6}) {
+      Input in = make("pslg-thin-sliver", n, seed);
+      INFO("n = " << n << ", seed " << seed);
+      REQUIRE(one_loop(in));
+      CHECK(contacts(in) == 0);
+      double x0 = in.points[0].x, x1 = x0, y0 = in.points[0].y, y1 = y0;
+      for (const Point& p : in.points)
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+      const double w = x1 - x0, h = y1 - y0, aspect = std::max(w, h) / std::min(w, h);
+      CHECK(aspect >= 8);
+      CHECK(aspect <= 1000);
+      std::size_t corners = 0;
+      for (const Point& p : in.points) {
+        const bool on_x = p.x == x0 || p.x == x1, on_y = p.y == y0 || p.y == y1;
+        CHECK((on_x || on_y));  // every vertex on the box's boundary: exactly on a side
+        corners += on_x && on_y;
+      }
+      CHECK((corners == 2 || corners == 4));  // a triangle's apex is on a side, not a corner
+      (corners == 2 ? triangles : rectangles) += 1;
+    }
+  CHECK(triangles > 0);
+  CHECK(rectangles > 0);
+}
+
+TEST_CASE("PSLG families for refinement: tiny segments beside a unit square", "[fuzz][generators]") {
+  for (std::size_t n : {2, 3, 4, 5, 12, 101, 1000})
+    for (uint64_t seed : {1, 2, 3, 4}) {
+      Input in = make("pslg-tiny-features", n, seed);
+      INFO("n = " << n << ", seed " << seed);
+      CHECK(contacts(in) == 0);
+      std::size_t sides = 0, tiny = 0;
+      for (const auto& [a, b] : segments_of(in)) {
+        const double length = std::hypot(b.x - a.x, b.y - a.y);
+        if (length == 1) {
+          ++sides;
+          CHECK((a.x == b.x || a.y == b.y));
+        } else {
+          ++tiny;
+          CHECK(std::fabs(length - 1e-4) <= 1e-12);
+        }
+      }
+      CHECK(sides == (n >= 4 ? 4 : 0));
+      CHECK(tiny == (n >= 4 ? (n - 4) / 2 : n / 2));
+      // Every point but the square's corners is near one corner (1e-3 + 4e-4·23 < 0.011 for
+      // 498 segments and a spare cell), and they are all near the same one.
+      std::set<std::pair<bool, bool>> near_corner;
+      for (const Point& p : in.points) {
+        const bool corner = (p.x == 0 || p.x == 1) && (p.y == 0 || p.y == 1);
+        if (corner && n >= 4) continue;
+        CHECK(std::min(p.x, 1 - p.x) < 0.011);
+        CHECK(std::min(p.y, 1 - p.y) < 0.011);
+        CHECK(std::min(p.x, 1 - p.x) > 1e-3 - 2e-4);
+        near_corner.insert({p.x > 0.5, p.y > 0.5});
+      }
+      CHECK(near_corner.size() <= 1);
+    }
+}

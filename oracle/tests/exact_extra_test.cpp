@@ -192,6 +192,31 @@ TEST_CASE("compare_distances is exact", "[oracle][exact-extra]") {
   CHECK(oracle::compare_distances({1e300, 0}, {0, 0}, {2e300, 0}) == 0);
 }
 
+TEST_CASE("compare_twice_distance is exact within one ulp of |ap| = 2|aq|",
+          "[oracle][exact-extra]") {
+  const Point o{0, 0};
+  // At the bound, and one ulp of either length beyond it, both ways.
+  CHECK(oracle::compare_twice_distance(o, {2, 0}, {0, 1}) == 0);
+  CHECK(oracle::compare_twice_distance(o, {std::nextafter(2.0, 3.0), 0}, {0, 1}) == 1);
+  CHECK(oracle::compare_twice_distance(o, {std::nextafter(2.0, 0.0), 0}, {0, 1}) == -1);
+  CHECK(oracle::compare_twice_distance(o, {2, 0}, {0, std::nextafter(1.0, 2.0)}) == -1);
+  CHECK(oracle::compare_twice_distance(o, {2, 0}, {0, std::nextafter(1.0, 0.0)}) == 1);
+  // A slanted 3-4-5 pair away from the origin: |ap| = 10, |aq| = 5 exactly.
+  const Point a{7, -3};
+  CHECK(oracle::compare_twice_distance(a, {17, -3}, {10, 1}) == 0);
+  CHECK(oracle::compare_twice_distance(a, {10, 1}, {17, -3}) == -1);
+  CHECK(oracle::compare_twice_distance(a, {17, std::nextafter(-3.0, 0.0)}, {10, 1}) == 1);
+  CHECK(oracle::compare_twice_distance(a, {17, -3}, {10, std::nextafter(1.0, 2.0)}) == -1);
+  // The extremes: 4·|aq|² would overflow doubles at 2^1022 and underflow at 2^-1074.
+  const double big = std::ldexp(1.0, 1022), tiny = std::ldexp(1.0, -1074);
+  CHECK(oracle::compare_twice_distance(o, {0, 2 * big}, {big, 0}) == 0);
+  CHECK(oracle::compare_twice_distance(o, {0, std::nextafter(2 * big, 0.0)}, {big, 0}) == -1);
+  CHECK(oracle::compare_twice_distance(o, {2 * tiny, 0}, {0, tiny}) == 0);
+  CHECK(oracle::compare_twice_distance(o, {3 * tiny, 0}, {0, tiny}) == 1);
+  CHECK(oracle::compare_twice_distance(o, {tiny, tiny}, {0, tiny}) == -1);  // √2 < 2
+  CHECK(oracle::compare_twice_distance(o, o, o) == 0);
+}
+
 TEST_CASE("ray_meets_segment follows the ray up to the line, exactly", "[oracle][exact-extra]") {
   // From the origin along (1,1) + (1,-1) = (2, 0), up to the line x = 4.
   const Point v{0, 0}, w1{1, 1}, w2{1, -1}, p{4, -1}, q{4, 1};

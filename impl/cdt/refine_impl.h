@@ -1,0 +1,609 @@
+#pragma once
+// refine: the algorithm (refine.h states the rules), templated on the kernel. A Refiner is the
+// cdt Builder with a refinement phase between eating the holes and the output.
+//
+// State between steps, on top of the builder's invariants (I1)-(I3) (cdt_impl.h):
+//   (R1) eaten_[t] says whether solid triangle t is outside the domain; every edge between a
+//        kept triangle and an eaten one or a ghost is fixed (protect(): each hull edge that is no
+//        input segment becomes a side of its own, owner kHullSide + k). Refinement only splits kept triangles and
+//        fixed edges, and flips only unfixed edges, so a flip never joins the two regions and
+//        every new triangle inherits the flag of the triangle it was cut from;
+//   (R2) the triangulation is the CDT of its vertices and fixed edges (I2 holds after every
+//        insertion: each one is split + Lawson legalize_around, which never flips a fixed edge);
+//   (R3) every kept triangle that was bad when last changed is in bad_, and every fixed edge of
+//        a triangle that changed is in segments_: stale entries are dropped when popped.
+// Ruppert's order: the encroached subsegments are all split before the next bad triangle is
+// examined, so a circumcentre normally lands in the domain, visible from its triangle.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <queue>
+#include <unordered_map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "impl/cdt/cdt_impl.h"
+#include "impl/cdt/refine.h"
+
+namespace circumspect::impl::cdt_detail {
+
+// Sides of the domain: an owner below the number of input segments is that segment; owners from
+// kHullSide on are the protected hull edges, one each.
+constexpr uint32_t kHullSide = uint32_t{1} << 31;
+
+template <class K>
+class Refiner : public Builder<K> {
+  using B = Builder<K>;
+  using B::eaten_;
+  using B::input_;
+  using B::last_;
+  using B::options_;
+  using B::owner_;
+  using B::pts_;
+  using B::rep_;
+  using B::stack_;
+  using B::tris_;
+  using B::vtri_;
+
+ public:
+  Refiner(const Input& input, const Options& options, RefineStats& stats)
+      : B(input, options, stats.cdt), rstats_(stats) {}
+
+  Mesh run() {
+    const double bound = options_.min_angle_deg;
+    if (!(bound >= 0 && bound < 60))
+      throw InputError("", 0,
+                       "refine: the minimum angle must be at least 0 and below 60 degrees (got " +
+                           B::shortest(bound) + ")");
+    if (!(options_.max_area >= 0))
+      throw InputError("", 0, "refine: the maximum area must not be negative");
+    std::vector<uint32_t> order = this->distinct_in_morton_order();
+    rstats_.cdt.points = order.size();
+    Mesh mesh;
+    mesh.vertices = input_.points;
+    if (!this->insert_points(order)) return mesh;
+    this->insert_segments();
+    this->eat();
+    const auto t0 = std::chrono::steady_clock::now();
+    bound_rad_ = bound * std::numbers::pi / 180;
+    if (bound > 0) {
+      const double c = std::cos(bound_rad_);
+      offconstant_ = 0.475 * std::sqrt((1 + c) / (1 - c));
+    }
+    base_ = static_cast<uint32_t>(pts_.size());
+    vseg_.assign(pts_.size(), kNone);
+    protect();
+    find_apexes();
+    refine();
+    unprotect();
+    report();
+    rstats_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    this->output(mesh);
+    return mesh;
+  }
+
+ private:
+  struct Bad {
+    double key;  // smaller first: the smallest angle, or (area-only) beyond every angle
+    uint32_t t;
+    std::array<uint32_t, 3> v;
+    bool operator<(const Bad& o) const { return key > o.key; }  // a min-heap by key
+  };
+
+  struct Shape {
+    bool angle_bad = false, area_bad = false;
+    int smallest = 0;  // the corner of the smallest angle
+    double angle = 0;  // radians
+    double area = 0;
+  };
+
+  bool kept(uint32_t t) const { return !tris_[t].ghost() && !eaten_[t]; }
+
+  uint32_t owner_of(uint32_t a, uint32_t b) const {
+    const auto it = owner_.find(edge_key(a, b));
+    return it == owner_.end() ? kNone : it->second;
+  }
+
+  void protect() {
+    for (uint32_t t = 0; t < tris_.size(); ++t) {
+      if (!kept(t)) continue;
+      for (int i = 0; i < 3; ++i) {
+        const uint32_t u = tris_[t].n[i];
+        if (tris_[t].is_fixed(i) || kept(u)) continue;
+        this->set_fixed(t, i, true);
+        const uint32_t a = tris_[t].v[next3(i)], b = tris_[t].v[prev3(i)];
+        owner_[edge_key(a, b)] = kHullSide + hull_sides_++;
+      }
+    }
+  }
+
+  void unprotect() {
+    std::vector<uint64_t> hull;
+    for (const auto& [key, owner] : owner_)
+      if (owner >= kHullSide && owner != kNone) hull.push_back(key);
+    for (uint64_t key : hull) {
+      const auto [t, i] = this->find_edge(static_cast<uint32_t>(key >> 32),
+                                          static_cast<uint32_t>(key & 0xffffffffu));
+      if (t == kNone) fail("a protected hull edge is no edge");
+      this->set_fixed(t, i, false);
+      owner_.erase(key);
+    }
+  }
+
+  void report() const {
+    const RefineStats& s = rstats_;
+    auto say = [&](const std::string& what) {
+      if (options_.warn) options_.warn("refine: " + what);
+    };
+    if (s.stopped)
+      say("stopped at the Steiner budget of " + std::to_string(options_.max_steiner) +
+          " points (--max-steiner): triangles may remain below the bounds");
+    if (s.corners)
+      say(std::to_string(s.corners) +
+          " triangles left below the angle bound at corners between two input segments (the "
+          "input's own angle)");
+    if (s.rungs)
+      say(std::to_string(s.rungs) +
+          " triangles left below the angle bound as rungs across input angles below 60 degrees "
+          "(their shortest edge joins two sides of such an angle, near its apex)");
+    if (s.unplaceable)
+      say(std::to_string(s.unplaceable) +
+          " bad triangles left: their new point fell outside the domain, on a vertex, or could "
+          "not be placed");
+    if (s.unsplittable)
+      say(std::to_string(s.unsplittable) +
+          " encroached subsegments left: at the scale of rounding (below 2^-44 of their "
+          "coordinates), or no rounded split point keeps the triangles beside them "
+          "counter-clockwise");
+  }
+
+  // ---- shape (floating point, margins toward refining) ----------------------------------
+
+  Shape shape(uint32_t t) const {
+    const Tri& T = tris_[t];
+    const Point &a = pts_[T.v[0]], &b = pts_[T.v[1]], &c = pts_[T.v[2]];
+    // Edge vectors scaled by a power of two (exact) so that squares neither overflow nor
+    // vanish; angles do not change, and the area is scaled back.
+    double d[3][2] = {{c.x - b.x, c.y - b.y}, {a.x - c.x, a.y - c.y}, {b.x - a.x, b.y - a.y}};
+    double big = 0;
+    for (auto& e : d) big = std::max({big, std::abs(e[0]), std::abs(e[1])});
+    Shape s;
+    if (!(big > 0) || !std::isfinite(big)) return s;
+    const int e = std::ilogb(big);
+    for (auto& v : d) v[0] = std::ldexp(v[0], -e), v[1] = std::ldexp(v[1], -e);
+    // The angle at corner k lies between the edges leaving it: -d[k+2] and d[k+1].
+    s.angle = std::numbers::pi;
+    // d[k] lies opposite corner k; at corner k the edges lead to v[k+1] (d[k+2]) and to v[k+2]
+    // (-d[k+1]).
+    for (int k = 0; k < 3; ++k) {
+      const double ux = d[prev3(k)][0], uy = d[prev3(k)][1];
+      const double vx = -d[next3(k)][0], vy = -d[next3(k)][1];
+      const double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+      if (ang < s.angle) s.angle = ang, s.smallest = k;
+    }
+    const double cross = d[2][0] * (-d[1][1]) - d[2][1] * (-d[1][0]);
+    s.area = std::ldexp(std::abs(cross) / 2, 2 * e);
+    s.angle_bad = bound_rad_ > 0 && s.angle < bound_rad_ + 1e-9;
+    s.area_bad = options_.max_area > 0 && s.area > options_.max_area * (1 - 1e-12);
+    return s;
+  }
+
+  void consider(uint32_t t) {
+    if (!kept(t)) return;
+    const Shape s = shape(t);
+    if (!s.angle_bad && !s.area_bad) return;
+    const double key = s.angle_bad ? s.angle : 4 + options_.max_area / s.area;
+    bad_.push({key, t, tris_[t].v});
+  }
+
+  // Strictly inside the diametral circle of (a, b): the angle a w b is obtuse.
+  bool encroaches(const Point& w, const Point& a, const Point& b) const {
+    return (a.x - w.x) * (b.x - w.x) + (a.y - w.y) * (b.y - w.y) < 0;
+  }
+
+  // Whether w lies within 2^-40 of the largest coordinate of the line through a and b: at the
+  // scale of rounding (the checkers' tolerance T), where doubles cannot separate it from the
+  // segment. Floating point on edge vectors scaled by a power of two.
+  static bool at_rounding_scale(const Point& w, const Point& a, const Point& b) {
+    double dx = b.x - a.x, dy = b.y - a.y, wx = w.x - a.x, wy = w.y - a.y;
+    const double m = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
+    const double big = std::max({std::abs(dx), std::abs(dy), std::abs(wx), std::abs(wy)});
+    if (!(big > 0) || !std::isfinite(big) || !std::isfinite(m)) return false;
+    const int e = std::ilogb(big);
+    dx = std::ldexp(dx, -e), dy = std::ldexp(dy, -e), wx = std::ldexp(wx, -e), wy = std::ldexp(wy, -e);
+    const double distance = std::ldexp(std::abs(dx * wy - dy * wx) / std::hypot(dx, dy), e);
+    return distance <= std::ldexp(m, -40);
+  }
+
+  // An apex at the scale of rounding from the subsegment's line does not count: a vertex an
+  // ulp from a segment (a segment ending on another, bundles of segments ulps apart) would
+  // have it split down to an ulp, which no split point can follow.
+  bool encroached(uint32_t a, uint32_t b) {
+    const auto [t, i] = this->find_edge(a, b);
+    if (t == kNone || !tris_[t].is_fixed(i)) return false;
+    const uint32_t u = tris_[t].n[i];
+    for (const auto& [x, k] : {std::pair{t, i}, std::pair{u, tris_[u].link(t)}}) {
+      if (!kept(x)) continue;
+      const Point& w = pts_[tris_[x].v[k]];
+      if (encroaches(w, pts_[a], pts_[b]) && !at_rounding_scale(w, pts_[a], pts_[b])) return true;
+    }
+    return false;
+  }
+
+  // The fixed edges of the triangles around v (after an insertion there) are re-tested, and
+  // the kept triangles around it re-examined.
+  void after_insert(uint32_t v) {
+    this->rotate(v, [&](uint32_t t) {
+      if (!kept(t)) return false;
+      consider(t);
+      const Tri& T = tris_[t];
+      for (int i = 0; i < 3; ++i)
+        if (T.is_fixed(i)) segments_.push_back({T.v[next3(i)], T.v[prev3(i)]});
+      return false;
+    });
+  }
+
+  uint32_t add_vertex(const Point& p, uint32_t on_segment) {
+    pts_.push_back(p);
+    vtri_.push_back(kNone);
+    vseg_.push_back(on_segment);
+    ++steiner_;
+    return static_cast<uint32_t>(pts_.size() - 1);
+  }
+
+  void inherit(std::size_t before, std::initializer_list<uint32_t> parents) {
+    eaten_.resize(tris_.size(), 0);
+    std::size_t k = before;
+    for (uint32_t p : parents) eaten_[k++] = eaten_[p];
+  }
+
+  bool budget_left() {
+    if (steiner_ < options_.max_steiner) return true;
+    rstats_.stopped = true;
+    return false;
+  }
+
+  // ---- splitting subsegments -------------------------------------------------------------
+
+  static Point along(const Point& a, const Point& b, double f) {
+    Point p{a.x + (b.x - a.x) * f, a.y + (b.y - a.y) * f};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      p = {a.x * (1 - f) + b.x * f, a.y * (1 - f) + b.y * f};
+    return p;
+  }
+
+  // The midpoint, or the concentric-shell point when exactly one end was there before
+  // refinement (an input vertex or a crossing): the power of two of the distance from it
+  // nearest half the length, between 0.35 and 0.71 of the way.
+  Point split_point(uint32_t a, uint32_t b) const {
+    const Point &pa = pts_[a], &pb = pts_[b];
+    const Point mid{std::midpoint(pa.x, pb.x), std::midpoint(pa.y, pb.y)};
+    // Shells around the end that existed before refinement; when both did, around the apex
+    // of a small input angle if one end is one (so the first split is on a shell too).
+    bool from_a;
+    if ((a < base_) != (b < base_))
+      from_a = a < base_;
+    else if (a < base_ && (apex(a) || apex(b)))
+      from_a = apex(a);
+    else
+      return mid;
+    const Point &from = from_a ? pa : pb, &to = from_a ? pb : pa;
+    const double length = std::hypot(to.x - from.x, to.y - from.y);
+    if (!std::isfinite(length) || !(length > 0)) return mid;
+    const double d = std::ldexp(1.0, static_cast<int>(std::lround(std::log2(length / 2))));
+    const double f = d / length;
+    if (!(f > 0.3 && f < 0.75)) return mid;
+    return along(from, to, f);
+  }
+
+  // Whether q may split edge i of solid t: distinct from its ends, and every solid triangle
+  // of the split strictly counter-clockwise (the kernel's signs).
+  bool valid_split(uint32_t t, int i, const Point& q) const {
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
+    const Tri& T = tris_[t];
+    const uint32_t a = T.v[i], b = T.v[next3(i)], c = T.v[prev3(i)];
+    if (q == pts_[b] || q == pts_[c]) return false;
+    if (K::orient2d(pts_[a], pts_[b], q) <= 0 || K::orient2d(pts_[a], q, pts_[c]) <= 0)
+      return false;
+    const Tri& U = tris_[T.n[i]];
+    const uint32_t d = U.v[U.link(t)];
+    if (d == kGhost) return true;
+    return K::orient2d(pts_[d], pts_[c], q) > 0 && K::orient2d(pts_[d], q, pts_[b]) > 0;
+  }
+
+  bool split_segment(uint32_t a, uint32_t b) {
+    auto [t, i] = this->find_edge(a, b);
+    if (t == kNone || !tris_[t].is_fixed(i)) return false;
+    if (tris_[t].ghost()) {
+      const uint32_t s = tris_[t].n[i];
+      i = tris_[s].link(t);
+      t = s;
+    }
+    // A subsegment at the scale of rounding (below 2^-44 of its coordinates, about a thousand
+    // ulps) is not split: its neighbourhood is a feature doubles cannot resolve (a segment
+    // ending a few ulps from another), and splitting there only cascades toward an ulp.
+    const Point &ea = pts_[a], &eb = pts_[b];
+    const double scale = std::max({std::abs(ea.x), std::abs(ea.y), std::abs(eb.x), std::abs(eb.y)});
+    if (std::max(std::abs(ea.x - eb.x), std::abs(ea.y - eb.y)) < std::ldexp(scale, -44)) {
+      ++rstats_.unsplittable;
+      return false;
+    }
+    if (!budget_left()) return false;
+    // The split point, or among its neighbours one ulp away a point exactly on the edge's line
+    // (the chain then stays exact), or any neighbour that keeps the triangles turning.
+    const Point p = split_point(a, b);
+    const Point& pb = pts_[tris_[t].v[next3(i)]];
+    const Point& pc = pts_[tris_[t].v[prev3(i)]];
+    std::vector<Point> candidates;
+    for (double dx : {0.0, -1.0, 1.0})
+      for (double dy : {0.0, -1.0, 1.0}) {
+        Point q = p;
+        if (dx != 0) q.x = std::nextafter(p.x, dx * INFINITY);
+        if (dy != 0) q.y = std::nextafter(p.y, dy * INFINITY);
+        candidates.push_back(q);
+      }
+    // On the hull (a ghost beyond), a point strictly inside would leave a sliver between the
+    // hull and the mesh: only points on the line or outside it (by an ulp) are taken there.
+    const Tri& beyond = tris_[tris_[t].n[i]];
+    const bool hull = beyond.ghost();
+    const Point* chosen = nullptr;
+    for (const Point& q : candidates)
+      if (K::orient2d(pb, pc, q) == 0 && valid_split(t, i, q)) {
+        chosen = &q;
+        break;
+      }
+    if (!chosen)
+      for (const Point& q : candidates)
+        if ((!hull || K::orient2d(pb, pc, q) < 0) && valid_split(t, i, q)) {
+          chosen = &q;
+          break;
+        }
+    if (!chosen) {
+      ++rstats_.unsplittable;
+      return false;
+    }
+    const uint32_t owner = owner_of(a, b);
+    const uint32_t u = tris_[t].n[i];
+    const uint32_t id = add_vertex(*chosen, owner);
+    const std::size_t before = tris_.size();
+    stack_.clear();
+    this->split_edge(t, i, id);
+    inherit(before, {t, u});
+    this->legalize_around(id, rstats_.cdt.segment_flips);
+    last_ = vtri_[id];
+    ++rstats_.splits;
+    after_insert(id);
+    return true;
+  }
+
+  // ---- bad triangles ---------------------------------------------------------------------
+
+  // The apexes: input vertices where two input segments meet below 60 degrees (where Ruppert's
+  // termination argument fails; splits around them follow concentric shells from the start).
+  // Vertex v is an input vertex where two segments meet below 60 degrees.
+  bool apex(uint32_t v) const { return v < apex_.size() && apex_[v]; }
+
+  // After protect(), from the mesh: at every vertex that existed before refinement (an input
+  // vertex or a crossing), the fixed edges leaving it, by side; two sides leaving at an angle
+  // below 60 degrees make the vertex an apex, where they meet (meet_).
+  void find_apexes() {
+    apex_.assign(pts_.size(), 0);
+    std::vector<std::pair<uint32_t, uint32_t>> out;  // (far end, side)
+    for (uint32_t v = 0; v < base_; ++v) {
+      if (vtri_[v] == kNone) continue;
+      out.clear();
+      this->rotate(v, [&](uint32_t t) {
+        const Tri& T = tris_[t];
+        const int k = T.index(v);
+        if (T.is_fixed(prev3(k))) out.push_back({T.v[next3(k)], owner_of(v, T.v[next3(k)])});
+        return false;
+      });
+      const Point& o = pts_[v];
+      for (std::size_t i = 0; i < out.size(); ++i)
+        for (std::size_t j = i + 1; j < out.size(); ++j) {
+          if (out[i].second == out[j].second) continue;
+          const Point &x = pts_[out[i].first], &y = pts_[out[j].first];
+          const double ux = x.x - o.x, uy = x.y - o.y, wx = y.x - o.x, wy = y.y - o.y;
+          const double angle = std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy);
+          if (!(angle < std::numbers::pi / 3 + 1e-9)) continue;  // a margin toward shells
+          apex_[v] = 1;
+          meet_.try_emplace(edge_key(out[i].second, out[j].second), v);
+        }
+    }
+  }
+
+  // The rung rule (refine.h; the min-angle checker's excuse, properties/check.h) in floating
+  // point with margins toward refining: p and q were split onto two sides that meet at an apex
+  // a (a common end or their crossing) below 60 degrees, the angle p a q is below 60 degrees,
+  // one of p, q is at most twice as far from a as the other, and r (the corner of the small
+  // angle) is no farther from a than twice the farther of them.
+  bool rung(uint32_t r, uint32_t p, uint32_t q) const {
+    if (p < base_ || q < base_) return false;
+    const uint32_t s1 = vseg_[p], s2 = vseg_[q];
+    if (s1 == kNone || s2 == kNone || s1 == s2) return false;
+    const auto it = meet_.find(edge_key(s1, s2));
+    if (it == meet_.end()) return false;
+    const uint32_t a = it->second;
+    const Point &pa = pts_[a], &u = pts_[p], &w = pts_[q];
+    const double ux = u.x - pa.x, uy = u.y - pa.y, wx = w.x - pa.x, wy = w.y - pa.y;
+    if (!(std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy) < std::numbers::pi / 3 - 1e-9))
+      return false;
+    const double dp = std::hypot(pts_[p].x - pa.x, pts_[p].y - pa.y);
+    const double dq = std::hypot(pts_[q].x - pa.x, pts_[q].y - pa.y);
+    const double dr = std::hypot(pts_[r].x - pa.x, pts_[r].y - pa.y);
+    constexpr double kMargin = 1 - 1e-9;
+    return dp > 0 && dq > 0 && dp <= 2 * dq * kMargin && dq <= 2 * dp * kMargin &&
+           dr <= 2 * std::max(dp, dq) * kMargin;
+  }
+
+  // The corner at v of triangle t lies between two fixed edges of different input segments:
+  // its angle is the PSLG's own, and no insertion can widen it.
+  bool input_corner(const Tri& T, int k) const {
+    const uint32_t v = T.v[k], p = T.v[next3(k)], q = T.v[prev3(k)];
+    if (!T.is_fixed(prev3(k)) || !T.is_fixed(next3(k))) return false;  // edges (v, p), (q, v)
+    // Two pieces of one side meet at 180 degrees, never below the bound.
+    return owner_of(v, p) != owner_of(q, v);
+  }
+
+  // From a, in edge vectors scaled by a power of two (exact), so that the squares neither
+  // overflow nor vanish; the offset is scaled back.
+  static Point circumcentre(const Point& a, const Point& b, const Point& c) {
+    double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+    const double big = std::max({std::abs(bx), std::abs(by), std::abs(cx), std::abs(cy)});
+    if (!(big > 0) || !std::isfinite(big)) return {NAN, NAN};
+    const int e = std::ilogb(big);
+    bx = std::ldexp(bx, -e), by = std::ldexp(by, -e), cx = std::ldexp(cx, -e), cy = std::ldexp(cy, -e);
+    const double d = 2 * (bx * cy - by * cx);
+    const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    return {a.x + std::ldexp((cy * b2 - by * c2) / d, e), a.y + std::ldexp((bx * c2 - cx * b2) / d, e)};
+  }
+
+  // Encroached fixed edges that a point at `at` would see: those bounding the cavity of the
+  // triangles whose circumcircle holds c, grown from `start` across unfixed edges.
+  std::vector<std::pair<uint32_t, uint32_t>> encroached_by(const Point& c, uint32_t start) {
+    std::vector<std::pair<uint32_t, uint32_t>> found;
+    cavity_.clear();
+    cavity_.push_back(start);
+    seen_.push_back(start);
+    mark_[start] = 1;
+    for (std::size_t k = 0; k < cavity_.size(); ++k) {
+      const Tri T = tris_[cavity_[k]];
+      for (int i = 0; i < 3; ++i) {
+        const uint32_t a = T.v[next3(i)], b = T.v[prev3(i)], u = T.n[i];
+        if (T.is_fixed(i)) {
+          if (encroaches(c, pts_[a], pts_[b])) found.push_back({a, b});
+          continue;
+        }
+        if (!kept(u) || mark_[u]) continue;
+        const Tri& U = tris_[u];
+        if (K::incircle(pts_[U.v[0]], pts_[U.v[1]], pts_[U.v[2]], c) > 0) {
+          mark_[u] = 1;
+          seen_.push_back(u);
+          cavity_.push_back(u);
+        }
+      }
+    }
+    for (uint32_t t : seen_) mark_[t] = 0;
+    seen_.clear();
+    return found;
+  }
+
+  void fix_triangle(uint32_t t) {
+    const Shape s = shape(t);
+    if (!s.angle_bad && !s.area_bad) return;
+    const Tri T = tris_[t];
+    const uint32_t r = T.v[s.smallest], p = T.v[next3(s.smallest)], q = T.v[prev3(s.smallest)];
+    if (!s.area_bad && input_corner(T, s.smallest)) {
+      ++rstats_.corners;
+      return;
+    }
+    if (!s.area_bad && rung(r, p, q)) {
+      ++rstats_.rungs;
+      return;
+    }
+    const Point &pr = pts_[r], &pp = pts_[p], &pq = pts_[q];
+    Point c = circumcentre(pr, pp, pq);
+    bool off = false;
+    if (s.angle_bad && offconstant_ > 0) {
+      // Üngör's off-centre: on the bisector of the shortest edge (p, q), toward r (left of
+      // p → q in a counter-clockwise triangle), where the new triangle's apex angle is just
+      // above the bound.
+      const Point m{std::midpoint(pp.x, pq.x), std::midpoint(pp.y, pq.y)};
+      const Point o{m.x - offconstant_ * (pq.y - pp.y), m.y + offconstant_ * (pq.x - pp.x)};
+      if (std::hypot(o.x - m.x, o.y - m.y) < std::hypot(c.x - m.x, c.y - m.y)) c = o, off = true;
+    }
+    if (!std::isfinite(c.x) || !std::isfinite(c.y)) {
+      ++rstats_.unplaceable;
+      return;
+    }
+    const Location at = this->locate(c, t);
+    uint32_t x = at.t;
+    if (at.kind == Location::vertex || at.kind == Location::outside || !kept(x)) {
+      ++rstats_.unplaceable;
+      return;
+    }
+    mark_.resize(tris_.size(), 0);
+    std::vector<std::pair<uint32_t, uint32_t>> hit;
+    if (at.kind == Location::edge && tris_[x].is_fixed(at.i))
+      hit.push_back({tris_[x].v[next3(at.i)], tris_[x].v[prev3(at.i)]});
+    else
+      hit = encroached_by(c, x);
+    if (at.kind == Location::edge && hit.empty() && kept(tris_[x].n[at.i])) {
+      const auto more = encroached_by(c, tris_[x].n[at.i]);
+      hit.insert(hit.end(), more.begin(), more.end());
+    }
+    if (!hit.empty()) {
+      bool split = false;
+      for (const auto& [a, b] : hit) split = split_segment(a, b) || split;
+      if (split && tris_[t].v == T.v) bad_.push({s.angle_bad ? s.angle : 4, t, T.v});
+      if (!split && !rstats_.stopped) ++rstats_.unplaceable;
+      return;
+    }
+    if (!budget_left()) return;
+    const uint32_t id = add_vertex(c, kNone);
+    const std::size_t before = tris_.size();
+    stack_.clear();
+    if (at.kind == Location::inside) {
+      this->split_triangle(x, id);
+      inherit(before, {x, x});
+    } else {
+      const uint32_t u = tris_[x].n[at.i];
+      this->split_edge(x, at.i, id);
+      inherit(before, {x, u});
+    }
+    this->legalize_around(id, rstats_.cdt.segment_flips);
+    last_ = vtri_[id];
+    ++(off ? rstats_.offcentres : rstats_.circumcentres);
+    after_insert(id);
+  }
+
+  void refine() {
+    eaten_.resize(tris_.size(), 0);
+    for (uint32_t t = 0; t < tris_.size(); ++t) {
+      if (!kept(t)) continue;
+      consider(t);
+      const Tri& T = tris_[t];
+      for (int i = 0; i < 3; ++i)
+        if (T.is_fixed(i)) segments_.push_back({T.v[next3(i)], T.v[prev3(i)]});
+    }
+    // Every step pops an entry; entries are pushed only by insertions, which the Steiner
+    // budget bounds, a few dozen per insertion around an ordinary vertex.
+    uint64_t steps = 0;
+    while (!rstats_.stopped) {
+      if (++steps > 64 * (tris_.size() + steiner_) + (uint64_t{1} << 20))
+        fail("refinement ran out of its step budget");
+      if (!segments_.empty()) {
+        const auto [a, b] = segments_.back();
+        segments_.pop_back();
+        if (encroached(a, b)) split_segment(a, b);
+        continue;
+      }
+      if (bad_.empty()) break;
+      const Bad b = bad_.top();
+      bad_.pop();
+      if (tris_[b.t].v != b.v) continue;  // changed since: re-examined when it was
+      fix_triangle(b.t);
+    }
+  }
+
+  RefineStats& rstats_;
+  double bound_rad_ = 0, offconstant_ = 0;
+  uint32_t base_ = 0;             // vertices below it existed before refinement
+  std::vector<uint32_t> vseg_;    // per vertex: the side (owner) a refinement split put it on
+  uint32_t hull_sides_ = 0;       // protected hull edges so far
+  std::vector<uint8_t> apex_;     // per vertex: apex
+  std::unordered_map<uint64_t, uint32_t> meet_;  // pair of sides below 60 degrees -> their apex
+  std::size_t steiner_ = 0;       // points refinement added
+  std::priority_queue<Bad> bad_;
+  std::vector<std::pair<uint32_t, uint32_t>> segments_;  // subsegments to test
+  std::vector<uint32_t> cavity_, seen_;
+  std::vector<uint8_t> mark_;
+};
+
+}  // namespace circumspect::impl::cdt_detail

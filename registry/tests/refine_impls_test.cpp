@@ -1,0 +1,192 @@
+// The refiner against the truth: on every PSLG family (3 … 10^3 points, two seeds) and on
+// uniform points, at 20 and 30 degrees, carved and keeping the hull, the exact checkers certify
+// the quality properties (valid, vertices, euler, constraints through the rounded split points,
+// domain, constrained-delaunay, min-angle with its excuse near input angles below 60 degrees),
+// except the angle bound on near-crossings (features a few ulps wide) and all of the nearly
+// parallel bundles (open, see below);
+// with an area bound too; the Steiner budget stops cleanly; and the bound is reached where no
+// input angle excuses anything.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <exception>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "fuzz/generators.h"
+#include "impl/cdt/refine.h"
+#include "properties/check.h"
+#include "registry/registry.h"
+
+using namespace circumspect;
+
+namespace {
+
+std::string summary(const properties::Report& report) {
+  std::string out;
+  for (std::size_t i = 0; i < report.violations.size() && i < 5; ++i)
+    out += report.violations[i].property + ": " + report.violations[i].reason + "\n";
+  for (const std::string& note : report.notes) out += "note: " + note + "\n";
+  return out;
+}
+
+struct Refined {
+  Mesh mesh;
+  impl::RefineStats stats;
+  std::vector<std::string> warnings;
+};
+
+Refined refine(const Input& in, double angle, double area, bool keep_hull,
+               std::size_t budget = 200'000) {
+  Options options;
+  options.min_angle_deg = angle;
+  options.max_area = area;
+  options.keep_convex_hull = keep_hull;
+  options.max_steiner = budget;
+  Refined r;
+  options.warn = [&](const std::string& w) { r.warnings.push_back(w); };
+  try {
+    r.mesh = impl::refine(in, options, &r.stats);
+  } catch (const std::exception& e) {
+    FAIL("threw: " << e.what());
+  }
+  return r;
+}
+
+properties::Report certify(const Input& in, const Mesh& mesh, double angle, double area,
+                           bool keep_hull) {
+  properties::Expect expect;
+  expect.kind = properties::Expectation::quality;
+  expect.min_angle_deg = angle;
+  expect.max_area = area;
+  expect.keep_convex_hull = keep_hull;
+  return properties::check(in, mesh, expect);
+}
+
+// The smallest angle of the mesh, in degrees (floating point: for messages and margins only).
+double smallest_angle(const Mesh& mesh) {
+  double least = 180;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Point &a = mesh.vertices[t[k]], &b = mesh.vertices[t[(k + 1) % 3]],
+                  &c = mesh.vertices[t[(k + 2) % 3]];
+      const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - a.x, vy = c.y - a.y;
+      least = std::min(least, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 /
+                                  std::numbers::pi);
+    }
+  return least;
+}
+
+Input square_with_hole() {
+  const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
+  Input in;
+  in.points = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  for (auto [x, y] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
+    in.points.push_back({3.7 + c * x - s * y, 6.1 + s * x + c * y});
+  in.segments = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}};
+  in.holes = {{3.7, 6.1}};
+  return in;
+}
+
+}  // namespace
+
+TEST_CASE("refine is registered as a refiner that claims quality", "[refine]") {
+  const Implementation* impl = find_implementation("refine");
+  REQUIRE(impl != nullptr);
+  CHECK(impl->kind == ImplKind::refine);
+  CHECK(impl->expect == "quality");
+}
+
+TEST_CASE("refine: every PSLG family at 20 and 30 degrees is certified", "[refine]") {
+  for (const auto& family : fuzz::families()) {
+    if (!family.pslg && family.name != "uniform") continue;
+    // Open (issue 8): bundles of segments a few ulps apart, refined, give chains of rounded
+    // split points within T of both segments of a bundle, and the checks cannot tell the
+    // chains apart (constraints, domain and constrained-delaunay flag the mesh from 100 points
+    // on). Kept out until the tolerance tells neighbouring segments apart.
+    if (family.name == "pslg-nearly-parallel") continue;
+    for (std::size_t n : {3, 10, 100, 1000})
+      for (uint64_t seed : {1, 2})
+        for (double angle : {20.0, 30.0})
+          for (bool keep : {false, true}) {
+            const Input in = family.generate(n, seed);
+            INFO(family.name << " n=" << n << " seed=" << seed << " --min-angle " << angle
+                             << (keep ? " --convex-hull" : ""));
+            // Features a few ulps wide (a segment ending an ulp from another) cannot be refined
+            // in doubles: there refine leaves triangles
+            // below the bound or cascades until its budget (a smaller one here), and must end
+            // with a valid constrained Delaunay mesh (README: what is guaranteed).
+            const bool ulp_features = family.name == "pslg-near-crossing";
+            const Refined r = refine(in, angle, 0, keep, ulp_features ? 20'000 : 200'000);
+            INFO("smallest angle " << smallest_angle(r.mesh) << ", Steiner points "
+                                   << r.mesh.vertices.size() - in.points.size());
+            if (!ulp_features) CHECK_FALSE(r.stats.stopped);
+            const properties::Report report = certify(in, r.mesh, ulp_features ? 0 : angle, 0, keep);
+            INFO(summary(report));
+            REQUIRE(report.ok());
+          }
+  }
+}
+
+TEST_CASE("refine: the square with a square hole reaches 33 degrees and an area bound",
+          "[refine]") {
+  const Input in = square_with_hole();
+  for (double angle : {20.0, 25.0, 30.0, 33.0}) {
+    const Refined r = refine(in, angle, 0, false);
+    INFO("--min-angle " << angle << ": smallest angle " << smallest_angle(r.mesh));
+    const properties::Report report = certify(in, r.mesh, angle, 0, false);
+    INFO(summary(report));
+    REQUIRE(report.ok());
+    // No input angle below 60 degrees: nothing may be excused, the bound holds everywhere.
+    CHECK(smallest_angle(r.mesh) >= angle - 1e-9);
+    CHECK(r.stats.corners + r.stats.unplaceable + r.stats.unsplittable == 0);
+  }
+  const Refined r = refine(in, 25, 0.05, false);
+  const properties::Report report = certify(in, r.mesh, 25, 0.05, false);
+  INFO(summary(report));
+  REQUIRE(report.ok());
+  CHECK(r.mesh.triangles.size() > 96 / 0.05 * 0.9);  // the domain's area is 96
+}
+
+TEST_CASE("refine: a 5 degree input angle is left, excused, and the rest reaches the bound",
+          "[refine]") {
+  // A square with a spike of apex angle 5 degrees on its right side.
+  const double length = 0.35 / std::tan(2.5 * std::numbers::pi / 180);
+  Input in;
+  in.points = {{0, 0}, {4, 0}, {4, 1.65}, {4 + length, 2}, {4, 2.35}, {4, 4}, {0, 4}};
+  for (uint32_t i = 0; i < 7; ++i) in.segments.push_back({i, (i + 1) % 7});
+  for (double angle : {20.0, 30.0}) {
+    const Refined r = refine(in, angle, 0, false);
+    const properties::Report report = certify(in, r.mesh, angle, 0, false);
+    INFO("--min-angle " << angle << "\n" << summary(report));
+    REQUIRE(report.ok());
+    CHECK(smallest_angle(r.mesh) < angle);  // the spike's own angle stays
+    CHECK(r.stats.corners > 0);
+  }
+}
+
+TEST_CASE("refine: the Steiner budget stops cleanly with a CDT of the vertices", "[refine]") {
+  const Input in = square_with_hole();
+  const Refined r = refine(in, 30, 0.001, false, 50);
+  CHECK(r.stats.stopped);
+  CHECK(r.mesh.vertices.size() == in.points.size() + 50);
+  bool said = false;
+  for (const std::string& w : r.warnings) said = said || w.find("Steiner budget") != std::string::npos;
+  CHECK(said);
+  // Without the bounds it is still a valid constrained Delaunay mesh of the domain...
+  const properties::Report report = certify(in, r.mesh, 0, 0, false);
+  INFO(summary(report));
+  CHECK(report.ok());
+  // ... and with them the checker sees what is left.
+  CHECK_FALSE(certify(in, r.mesh, 30, 0.001, false).ok());
+}
+
+TEST_CASE("refine: bounds out of range are input errors", "[refine]") {
+  Options options;
+  options.min_angle_deg = 60;
+  CHECK_THROWS(impl::refine(square_with_hole(), options));
+  options.min_angle_deg = 20;
+  options.max_area = -1;
+  CHECK_THROWS(impl::refine(square_with_hole(), options));
+}
