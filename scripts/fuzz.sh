@@ -10,9 +10,20 @@ fuzz_build=${CIRCUMSPECT_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${1:-20}
 shift || true
 targets=("$@")
+# Targets with open findings (docs/open-findings/): a short run would stop on a known finding at
+# random, so the default run leaves them out and says so; ctest still replays their corpus, and
+# naming one on the command line runs it. fuzz_refine: issue 8.
+open_findings=(fuzz_refine)
 if [ ${#targets[@]} -eq 0 ]; then
   targets=()
-  for dir in "$root"/corpus/fuzz_*/; do targets+=("$(basename "$dir")"); done
+  for dir in "$root"/corpus/fuzz_*/; do
+    name=$(basename "$dir")
+    if [[ " ${open_findings[*]} " == *" $name "* ]]; then
+      echo "-- $name: not run (open findings in docs/open-findings/; run it by name)"
+      continue
+    fi
+    targets+=("$name")
+  done
 fi
 findings="$fuzz_build/findings"
 mkdir -p "$findings"
