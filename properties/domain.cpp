@@ -13,7 +13,9 @@
 //      triangles behind a non-segment hull edge are reachable from the outside and reported,
 //      with all that is reachable from them without crossing a segment,
 //  (2) no hole seed lies in a covered triangle (if one does, every triangle reachable from it
-//      without crossing a segment is reported: Triangle's flood),
+//      without crossing a segment is reported: Triangle's flood). A seed strictly outside the
+//      input's hull seeds nothing (the domain lies within the hull), even where a mesh covers
+//      it through hull points rounded outward within tolerance (pockets of (3)),
 //  (3) every uncovered region holds a seed or is exterior: the region inside each clockwise
 //      cycle (innermost containing cycle of the seed) needs a seed; each pocket between the hull
 //      and an outer cycle (a maximal run of non-hull boundary edges, closed along the hull)
@@ -373,7 +375,9 @@ void check_domain(Context& ctx, Violations& out) {
   auto on_hull = check_boundary_edges(ctx, out);
   for (std::size_t s = 0; s < ctx.input.holes.size(); ++s) {
     const Point& seed = ctx.input.holes[s];
-    if (!std::isfinite(seed.x) || !std::isfinite(seed.y) || on_any_cycle(ctx, seed)) continue;
+    if (!std::isfinite(seed.x) || !std::isfinite(seed.y) || on_any_cycle(ctx, seed) ||
+        outside_hull(ctx.mesh.vertices, ctx.hull(), seed))
+      continue;
     flood_from_seed(ctx, s, out);
   }
   std::vector<int> orientation;

@@ -29,6 +29,15 @@ std::optional<uint32_t> hull_edge_of(const std::vector<Point>& pts,
   return std::nullopt;
 }
 
+bool outside_hull(const std::vector<Point>& pts, const std::vector<uint32_t>& hull,
+                  const Point& p) {
+  const std::size_t h = hull.size();
+  if (h < 3) return true;
+  for (uint32_t e = 0; e < h; ++e)
+    if (oracle::orient2d(pts[hull[e]], pts[hull[(e + 1) % h]], p) < 0) return true;
+  return false;
+}
+
 namespace {
 
 const std::string kHull = "hull";

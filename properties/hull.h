@@ -29,4 +29,8 @@ bool on_segment(const Point& a, const Point& b, const Point& p);
 std::optional<uint32_t> hull_edge_of(const std::vector<Point>& pts,
                                      const std::vector<uint32_t>& hull, const Point& p);
 
+// Exact: p lies strictly outside the convex polygon `hull` (counter-clockwise, as
+// input_points.h builds it; fewer than 3 vertices: every point is outside).
+bool outside_hull(const std::vector<Point>& pts, const std::vector<uint32_t>& hull, const Point& p);
+
 }  // namespace circumspect::properties::detail

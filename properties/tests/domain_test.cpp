@@ -189,3 +189,31 @@ TEST_CASE("domain flags a mesh without triangles that nothing explains", "[prope
   // Carving, but the whole boundary is segments: the square is the domain.
   CHECK(domain_flags(Input{square, {{0, 1}, {1, 2}, {2, 3}, {3, 0}}, {}}, cdt));
 }
+
+TEST_CASE("domain: a seed outside the hull seeds nothing, even where a rounded split point "
+          "makes the mesh cover it",
+          "[properties][domain]") {
+  // Hull edge A → B of the triangle A B C is split at S, 10^-13 outside it (within the stated
+  // tolerance, as a refiner's rounded split point may lie); the mesh A S C, S B C bulges over
+  // the edge by that much. (The hole-refilled finding of fuzz_refine: the seed of the input
+  // lay an ulp outside its hull, and a split of that hull edge covered it.)
+  const Point A{0, 0}, B{3, 1}, C{0, 3}, S{1, 1.0 / 3 - 1e-13};
+  REQUIRE(oracle::orient2d(A, B, S) < 0);
+  const std::vector<Triangle> tris{{0, 3, 2}, {3, 1, 2}};
+  Mesh m = mesh_of({A, B, C, S}, tris);
+  const Point outside{1.5, 0.5 - 1e-14};  // below the line A B, above S B: in triangle S B C
+  REQUIRE(oracle::orient2d(A, B, outside) < 0);
+  REQUIRE(oracle::orient2d(S, B, outside) > 0);
+  Input in{{A, B, C}, {{2, 0}}, {outside}};
+  for (auto kind : {Expectation::cdt, Expectation::quality}) {
+    auto r = check_hull_domain(in, m, kind);
+    INFO(dump(r));
+    CHECK(!flags(r, "domain", "hole seed"));
+  }
+  // Just inside the hull, the same triangle holds the seed: flagged.
+  in.holes = {{1.5, 0.5 + 1e-14}};
+  REQUIRE(oracle::orient2d(A, B, in.holes[0]) > 0);
+  auto r = check_hull_domain(in, m, Expectation::cdt);
+  INFO(dump(r));
+  CHECK(flags(r, "domain", "hole seed 0 lies in triangle", {1}));
+}
