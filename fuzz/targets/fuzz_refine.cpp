@@ -1,9 +1,14 @@
 // fuzz_refine: any bytes → a PSLG of at most 24 points and 16 segments (decode_pslg) and the
 // refinement's bounds → `refine` (impl::refine, called directly for its RefineStats) with the
 // Robust kernel and a budget of 20000 Steiner points → the exact `quality` checkers. A throw is a
-// finding; so is any violation: of the bounds when refinement ran to its end, of the rest of
-// `quality` (valid, vertices, euler, constraints, domain, constrained-delaunay) always, since a
-// refinement stopped at its budget must still leave a CDT of its vertices.
+// finding; so is any violation of the rest of `quality` (valid, vertices, euler, constraints,
+// domain, constrained-delaunay), always, since a refinement stopped at its budget must still
+// leave a CDT of its vertices. The bounds (min-angle, max-area, with the checker's excuses) are
+// checked when refinement ran to its end; a triangle left outside them is a finding unless refine
+// may give up there and said it did: the bound is above 20 degrees (Ruppert's proof covers about
+// 20.7) or the finest input feature is below 2^-40 of the coordinates (the checks' tolerance),
+// and refine counted a point it could not place or a subsegment it could not split (too short,
+// or encroached by a vertex at the scale of rounding).
 //
 // No mesh vertex outside the domain: `quality` allows Steiner points anywhere but requires each
 // to be used by a triangle (properties/vertices.cpp), and `domain` requires every triangle to be
@@ -140,18 +145,17 @@ Unit decode_unit(const uint8_t* data, std::size_t size) {
   return unit;
 }
 
-// Whether refinement can be meaningful within a budget: max |coordinate| over the smallest
-// nonzero feature (a distance between two points, or from a point to a segment whose line it is
-// not on, exactly) at most 2^60. Refinement grades its points down to the local feature size,
-// and rounded split points carry errors relative to the coordinates' magnitude: past 2^60 ulps
-// cannot resolve the features, and the budget is spent long before the bounds are met. Such
-// units are skipped, not reported. Distances are computed in doubles: an approximation is enough
-// for this threshold, and a distance that underflows to 0 counts as too small.
-bool meaningful_scale(const Input& input) {
+// Max |coordinate| over the smallest nonzero feature (a distance between two points, or from a
+// point to a segment whose line it is not on): 0 when there is nothing to grade (one location,
+// or every point at the origin), infinity when a feature underflows to 0. Refinement grades its
+// points down to the local feature size, and rounded split points carry errors relative to the
+// coordinates' magnitude, so this ratio says how many ulps the finest feature spans. Distances
+// are computed in doubles: an approximation is enough for the thresholds below.
+double scale_ratio(const Input& input) {
   const auto& pts = input.points;
   double largest = 0, feature = INFINITY;
   for (const Point& p : pts) largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)});
-  if (largest == 0) return true;
+  if (largest == 0) return 0;
   for (std::size_t i = 0; i < pts.size(); ++i)
     for (std::size_t j = i + 1; j < pts.size(); ++j)
       if (!(pts[i] == pts[j])) feature = std::min(feature, std::hypot(pts[i].x - pts[j].x, pts[i].y - pts[j].y));
@@ -165,9 +169,18 @@ bool meaningful_scale(const Input& input) {
       feature = std::min(feature, std::fabs(cross) / length);
     }
   }
-  if (feature == INFINITY) return true;  // one location: nothing to grade
-  return feature > 0 && largest / feature <= 0x1p60;
+  if (feature == INFINITY) return 0;
+  return feature > 0 ? largest / feature : INFINITY;
 }
+
+// Past 2^60 ulps cannot resolve the features, and the budget is spent long before the bounds
+// are met: such units are skipped, not reported.
+constexpr double kMeaningfulScale = 0x1p60;
+// Within 2^40 every feature is wider than the checks' tolerance T = 2^-40·M: the scale at which
+// refine's guarantee is claimed (README).
+constexpr double kResolvedScale = 0x1p40;
+// Ruppert's proof covers about 20.7 degrees; the fuzzer's bounds are 0, 20, 25, 30, 33.
+constexpr double kProvenBound = 20;
 
 std::string format_bounds(const Bounds& b) {
   return "# refine min-angle " + format_double(b.min_angle_deg) + " max-area " +
@@ -177,8 +190,8 @@ std::string format_bounds(const Bounds& b) {
 std::string describe_stats(const impl::RefineStats& s) {
   return "stats: circumcentres " + std::to_string(s.circumcentres) + ", off-centres " +
          std::to_string(s.offcentres) + ", splits " + std::to_string(s.splits) + ", corners " +
-         std::to_string(s.corners) + ", unplaceable " +
-         std::to_string(s.unplaceable) + ", unsplittable " + std::to_string(s.unsplittable) +
+         std::to_string(s.corners) + ", rungs " + std::to_string(s.rungs) + ", unplaceable " +
+         std::to_string(s.unplaceable) + ", unsplittable " + std::to_string(s.unsplittable) + ", ulp apexes " + std::to_string(s.ulp_apexes) +
          (s.stopped ? ", stopped at the budget" : "");
 }
 
@@ -195,7 +208,8 @@ std::string describe_stats(const impl::RefineStats& s) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const Unit unit = decode_unit(data, size);
-  if (!meaningful_scale(unit.input)) return 0;
+  const double ratio = scale_ratio(unit.input);
+  if (!(ratio <= kMeaningfulScale)) return 0;
   Options options;
   options.kernel = Kernel::robust;
   options.min_angle_deg = unit.bounds.min_angle_deg;
@@ -222,11 +236,25 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const std::exception& e) {
     report(std::string("the quality check of refine's mesh threw: ") + e.what(), unit);
   }
-  if (!result.ok())
-    report("refine (robust) fails the quality check" +
-               std::string(stats.stopped ? " (stopped at the budget: bounds not checked)" : "") +
-               ": " + fuzz::describe_violations(result.violations) + "; " + describe_stats(stats),
-           unit);
+  if (result.ok()) return 0;
+  // A bound missed where refine may give up (README, "What is guaranteed"): above the proven
+  // bound or below the resolved scale, with the give-up reported (a point it could not place,
+  // a subsegment it could not split). A silent miss, a miss where the proof holds, and every
+  // other property are findings.
+  const bool guaranteed = unit.bounds.min_angle_deg <= kProvenBound && ratio <= kResolvedScale;
+  const bool gave_up = stats.unplaceable + stats.unsplittable + stats.ulp_apexes > 0;
+  const bool only_bounds = std::all_of(result.violations.begin(), result.violations.end(),
+                                       [](const properties::Violation& v) {
+                                         return v.property == "min-angle" || v.property == "max-area";
+                                       });
+  if (only_bounds && gave_up && !guaranteed) return 0;
+  report("refine (robust) fails the quality check" +
+             std::string(stats.stopped ? " (stopped at the budget: bounds not checked)" : "") +
+             (only_bounds ? std::string(guaranteed ? " where the bounds are guaranteed"
+                                                   : " without reporting a give-up")
+                          : std::string()) +
+             ": " + fuzz::describe_violations(result.violations) + "; " + describe_stats(stats),
+         unit);
   return 0;
 }
 

@@ -35,7 +35,9 @@
 //   - a point that cannot be placed (a circumcentre outside the domain, on a vertex, or a split
 //     whose rounded point would turn a triangle over) leaves its triangle, counted and warned;
 //     so does a subsegment shorter than 2^-44 of its coordinates (features a few ulps wide,
-//     such as a segment ending an ulp from another, cannot be resolved in doubles);
+//     such as a segment ending an ulp from another, cannot be resolved in doubles), and so does
+//     a vertex within 2^-40 of a subsegment's line, which does not count as encroaching it
+//     (splits would follow it down to an ulp): each such pair left in the mesh is counted;
 //   - options.max_steiner bounds the points refinement adds: reaching it stops cleanly with a
 //     warning, the mesh as it is (still a valid CDT of its vertices, every segment present).
 // Constructed points are rounded: a split point lies within a few ulps of its segment, which
@@ -61,6 +63,7 @@ struct RefineStats {
   uint64_t rungs = 0;           // bad triangles left as rungs across small input angles
   uint64_t unplaceable = 0;     // bad triangles left because no point could be placed
   uint64_t unsplittable = 0;    // encroached subsegments left (too short, or no valid split point)
+  uint64_t ulp_apexes = 0;      // subsegments left encroached by a vertex at the scale of rounding
   bool stopped = false;         // options.max_steiner reached
   double seconds = 0;           // refinement alone
 };

@@ -80,6 +80,7 @@ class Refiner : public Builder<K> {
     protect();
     find_apexes();
     refine();
+    count_ulp_apexes();
     unprotect();
     report();
     rstats_.seconds =
@@ -123,6 +124,20 @@ class Refiner : public Builder<K> {
     }
   }
 
+  // The (subsegment, apex) pairs that encroached() passed over and that are still there: the
+  // triangles between are left as they are, and the count says so (refine.h).
+  void count_ulp_apexes() {
+    for (uint32_t t = 0; t < tris_.size(); ++t) {
+      if (!kept(t)) continue;
+      for (int i = 0; i < 3; ++i) {
+        if (!tris_[t].is_fixed(i)) continue;
+        const Point &w = pts_[tris_[t].v[i]], &a = pts_[tris_[t].v[next3(i)]],
+                    &b = pts_[tris_[t].v[prev3(i)]];
+        if (encroaches(w, a, b) && at_rounding_scale(w, a, b)) ++rstats_.ulp_apexes;
+      }
+    }
+  }
+
   void unprotect() {
     std::vector<uint64_t> hull;
     for (const auto& [key, owner] : owner_)
@@ -156,6 +171,10 @@ class Refiner : public Builder<K> {
       say(std::to_string(s.unplaceable) +
           " bad triangles left: their new point fell outside the domain, on a vertex, or could "
           "not be placed");
+    if (s.ulp_apexes)
+      say(std::to_string(s.ulp_apexes) +
+          " subsegments left encroached by a vertex within 2^-40 of their coordinates from their "
+          "line (at the scale of rounding: splits would follow it down to an ulp)");
     if (s.unsplittable)
       say(std::to_string(s.unsplittable) +
           " encroached subsegments left: at the scale of rounding (below 2^-44 of their "

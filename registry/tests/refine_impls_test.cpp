@@ -140,7 +140,7 @@ TEST_CASE("refine: the square with a square hole reaches 33 degrees and an area 
     REQUIRE(report.ok());
     // No input angle below 60 degrees: nothing may be excused, the bound holds everywhere.
     CHECK(smallest_angle(r.mesh) >= angle - 1e-9);
-    CHECK(r.stats.corners + r.stats.unplaceable + r.stats.unsplittable == 0);
+    CHECK(r.stats.corners + r.stats.unplaceable + r.stats.unsplittable + r.stats.ulp_apexes == 0);
   }
   const Refined r = refine(in, 25, 0.05, false);
   const properties::Report report = certify(in, r.mesh, 25, 0.05, false);
@@ -189,4 +189,21 @@ TEST_CASE("refine: bounds out of range are input errors", "[refine]") {
   options.min_angle_deg = 20;
   options.max_area = -1;
   CHECK_THROWS(impl::refine(square_with_hole(), options));
+}
+
+TEST_CASE("refine: a vertex an ulp from a segment is left, and counted", "[refine]") {
+  // Input vertex 4 = (66, 2) is the midpoint of segment 11-13 of the fuzz_refine finding
+  // ulp-cascade-256b, up to rounding: the segment passes about 1e-15 from it. Splits cannot
+  // resolve that, so refine does not let the vertex encroach the pieces beside it; the flat
+  // triangles left there must be counted, so that no bound is missed silently.
+  const Input in{{{30, -20}, {100, -20}, {100, 20}, {30, 20}, {66, 2},
+                  {45.09650428218948, -0.3587460596833836}, {86.90349571781053, 4.358746059683384}},
+                 {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {5, 6}},
+                 {}};
+  const Refined r = refine(in, 20, 0, false);
+  const properties::Report report = certify(in, r.mesh, 20, 0, false);
+  INFO(summary(report));
+  for (const auto& v : report.violations) CHECK((v.property == "min-angle" || v.property == "max-area"));
+  CHECK(r.stats.ulp_apexes > 0);
+  if (!report.ok()) CHECK(r.stats.ulp_apexes + r.stats.unplaceable + r.stats.unsplittable > 0);
 }
