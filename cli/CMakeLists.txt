@@ -10,7 +10,7 @@ circumspect_warnings(circumspect)
 if(CIRCUMSPECT_TESTS)
   add_test(NAME cli.contract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:circumspect>
-                   ${PROJECT_SOURCE_DIR})
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/registry/tests/exec_programs)
   set_tests_properties(cli.contract PROPERTIES LABELS cli)
 endif()
 

@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,7 @@
 #include "core/io.h"
 #include "fuzz/generators.h"
 #include "properties/check.h"
+#include "registry/exec.h"
 #include "registry/registry.h"
 
 namespace circumspect::cli {
@@ -23,6 +25,16 @@ int run_impls() {
 
 int run_triangulate(const TriangulateArgs& args) {
   const Implementation* impl = find_implementation(args.impl);
+  // An external program run once, as a user would run it: no time or memory limit of ours.
+  std::optional<Implementation> external;
+  if (is_exec_spec(args.impl)) {
+    try {
+      impl = &external.emplace(exec_implementation(args.impl, ExecLimits{}));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "circumspect: " << e.what() << '\n';
+      return usage;
+    }
+  }
   if (!impl) {
     std::cerr << "circumspect: no implementation named '" << args.impl
               << "' (see `circumspect impls`)\n";
@@ -264,14 +276,40 @@ bool parse_shard(const std::string& text, unsigned& shard, unsigned& shards) {
   return true;
 }
 
+// An --impl list's external program: from the first item that starts with "exec:" to the end
+// of the list (its command line may hold commas), so it comes last and there is at most one.
+std::pair<std::string, std::string> split_exec(const std::string& list) {
+  std::size_t at = list.rfind("exec:", 0) == 0 ? 0 : list.find(",exec:");
+  if (at == std::string::npos) return {list, ""};
+  return {list.substr(0, at), list.substr(at == 0 ? 0 : at + 1)};
+}
+
 }  // namespace
 
 int run_run(const RunArgs& args) {
   fuzz::CampaignOptions o;
-  if (args.impls == "all") {
+  const auto [ours, exec_spec] = split_exec(args.impls);
+  if (ours == "all") {
     for (const auto& impl : implementations()) o.impls.push_back(impl.name);
   } else {
-    o.impls = split_list(args.impls);
+    o.impls = split_list(ours);
+  }
+  if (!args.expect.empty() && exec_spec.empty()) {
+    std::cerr << "circumspect: --expect names what an exec: program's meshes claim; there is no "
+                 "exec: item in --impl\n";
+    return usage;
+  }
+  if (!exec_spec.empty()) {
+    // Its own time limit a little below the sandbox's (exec_seconds_within), its memory limit
+    // the case's: each of its runs is one case in a child of its own.
+    try {
+      o.extra.push_back(exec_implementation(
+          exec_spec, ExecLimits{exec_seconds_within(args.case_seconds), args.memory_mb},
+          args.expect.empty() ? "dt" : args.expect));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "circumspect: " << e.what() << '\n';
+      return usage;
+    }
   }
   if (args.families != "all") o.families = split_list(args.families);
   for (const std::string& s : split_list(args.sizes)) {
@@ -349,9 +387,19 @@ int run_run(const RunArgs& args) {
 int run_shrink(const ShrinkArgs& args) {
   Input input;
   fuzz::Subject subject;
+  fuzz::Limits limits;
+  limits.seconds = args.case_seconds;
+  std::optional<Implementation> external;  // outlives the subject
   try {
     input = read_input(args.input);
-    subject = fuzz::make_subject(args.impl, args.kernel);
+    if (is_exec_spec(args.impl))
+      subject = fuzz::make_subject(
+          external.emplace(exec_implementation(
+              args.impl, ExecLimits{exec_seconds_within(limits.seconds), limits.memory_mb},
+              args.expect.empty() ? "dt" : args.expect)),
+          args.kernel);
+    else
+      subject = fuzz::make_subject(args.impl, args.kernel);
     if (!args.expect.empty()) subject.expect.kind = properties::parse_expectation(args.expect);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
@@ -360,8 +408,6 @@ int run_shrink(const ShrinkArgs& args) {
     std::cerr << "circumspect: " << e.what() << '\n';
     return usage;
   }
-  fuzz::Limits limits;
-  limits.seconds = args.case_seconds;
   fuzz::Verdict original = fuzz::evaluate(subject, input, limits);
   if (!original.failed()) {
     std::cout << args.input << ": " << subject.impl->name

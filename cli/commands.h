@@ -52,6 +52,7 @@ struct RunArgs {
   std::size_t memory_mb = 4096;
   unsigned jobs = 0;
   std::string shard;                     // "I/N", 1-based
+  std::string expect;                    // what an exec: subject's meshes claim; empty = dt
   std::string json, junit, report, save;
   bool no_shrink = false, no_save = false, quiet = false;
 };

@@ -20,7 +20,8 @@ const std::map<std::string, Kernel>& kernel_names();
 void add_triangulate(CLI::App& app, cli::TriangulateArgs& args) {
   auto* cmd = app.add_subcommand("triangulate", "Triangulate INPUT with one implementation, "
                                                 "writing OUTBASE.node/.ele (and .poly)");
-  cmd->add_option("--impl", args.impl, "implementation (see `circumspect impls`)")
+  cmd->add_option("--impl", args.impl, "implementation (see `circumspect impls`), or "
+                                       "'exec:PROGRAM ARG…' to run PROGRAM ARG… INPUT OUTBASE")
       ->capture_default_str();
   cmd->add_option("--kernel", args.options.kernel, "predicates: robust, naive or exact")
       ->transform(CLI::CheckedTransformer(kernel_names(), CLI::ignore_case))
@@ -79,7 +80,11 @@ void add_run(CLI::App& app, cli::RunArgs& args) {
              "in a child process, certified with exact arithmetic and cross-checked with CGAL; "
              "failures shrunk and saved");
   cmd->add_option("--impl", args.impls,
-                  "implementations, comma-separated, or 'all' (default: every one of ours)");
+                  "implementations, comma-separated, or 'all' (default: every one of ours); "
+                  "an item 'exec:PROGRAM ARG…' runs PROGRAM ARG… INPUT OUTBASE and takes the "
+                  "rest of the list");
+  cmd->add_option("--expect", args.expect, "what the exec: program's meshes claim (default dt)")
+      ->check(CLI::IsMember({"dt", "cdt", "conforming", "quality"}));
   cmd->add_option("--kernel", args.kernel, "predicates of ours: robust, naive or exact")
       ->transform(CLI::CheckedTransformer(kernel_names(), CLI::ignore_case))
       ->default_str("robust");
@@ -109,7 +114,8 @@ void add_shrink(CLI::App& app, cli::ShrinkArgs& args) {
   auto* cmd = app.add_subcommand("shrink", "Shrink a failing INPUT to a small input that fails "
                                            "the same way (same property, or same crash)");
   cmd->add_option("INPUT", args.input, "failing input (.node .poly .off .json)")->required();
-  cmd->add_option("--impl", args.impl, "implementation (see `circumspect impls`)")->required();
+  cmd->add_option("--impl", args.impl, "implementation (see `circumspect impls`), or "
+                                      "'exec:PROGRAM ARG…'")->required();
   cmd->add_option("--expect", args.expect, "what its meshes claim to be (default: its kind's)")
       ->check(CLI::IsMember({"dt", "cdt", "conforming", "quality"}));
   cmd->add_option("--kernel", args.kernel, "predicates of ours: robust, naive or exact")

@@ -23,6 +23,7 @@
 #include "fuzz/decode.h"
 #include "fuzz/generators.h"
 #include "fuzz/shrink.h"
+#include "registry/exec.h"
 
 namespace circumspect::fuzz {
 
@@ -74,9 +75,28 @@ std::string one_line(const std::string& text, std::size_t limit = 300) {
   return out;
 }
 
+std::string_view exec_verdict_kind(ExecFailure::Kind kind) {
+  switch (kind) {
+    case ExecFailure::Kind::crashed:
+    case ExecFailure::Kind::nonzero_exit: return "crashed";  // as the sandbox names its own
+    case ExecFailure::Kind::timed_out: return "timed-out";
+    case ExecFailure::Kind::out_of_memory: return "out-of-memory";
+    case ExecFailure::Kind::unreadable_output: return "threw";
+  }
+  return "threw";
+}
+
 // The child's side of evaluate(): everything that can crash runs here.
 std::string evaluate_here(const Subject& subject, const Input& input, bool keep_mesh) {
-  Mesh mesh = subject.impl->triangulate(input, subject.options);
+  Mesh mesh;
+  try {
+    mesh = subject.impl->triangulate(input, subject.options);
+  } catch (const ExecFailure& e) {
+    // An external program's end, judged in its own process: the verdict this child would have
+    // given had the program's work been done here. Output that does not read is the program
+    // failing to produce a mesh, as an implementation that throws.
+    return Json{{"kind", exec_verdict_kind(e.kind())}, {"detail", e.what()}}.dump();
+  }
   Json out = {{"kind", "pass"}};
   properties::Report report = properties::check(input, mesh, subject.expect);
   std::vector<properties::Violation> found = report.violations;
@@ -151,6 +171,9 @@ Verdict verdict_from_json(const Json& j) {
   } else if (j["kind"] == "out-of-memory") {
     v.kind = Verdict::Kind::out_of_memory;
     v.detail = j["detail"];
+  } else if (j["kind"] == "crashed" || j["kind"] == "timed-out") {  // an external program's
+    v.kind = j["kind"] == "crashed" ? Verdict::Kind::crashed : Verdict::Kind::timed_out;
+    v.detail = one_line(j["detail"]);
   }
   if (j.contains("vertices")) {
     v.has_mesh = true;
@@ -771,7 +794,8 @@ CampaignResult run_campaign(const CampaignOptions& options) {
                                        properties::expectation_name(subject.expect.kind), v.detail,
                                        options.kernel);
       if (!options.save_dir.empty()) {
-        std::string name = file_safe(subject.impl->name) +
+        // An external program's name is its whole command line: cut, to stay a file name.
+        std::string name = file_safe(subject.impl->name.substr(0, 80)) +
                            (options.kernel == Kernel::robust ? "" : "-" + std::string(kernel_name(options.kernel))) +
                            "-" + file_safe(failure.origin.row) + "-" +
                            std::to_string(content_hash(finding.node_text) % 100000000) +
@@ -807,8 +831,15 @@ CampaignResult run_campaign(const CampaignOptions& options) {
       for (std::size_t c : batch)
         if (runs(s, cases[c])) mine.push_back(c);
       if (mine.empty()) continue;
-      submit(s, std::move(mine));
-      while (pool.next(tag, child, false)) take(tag, child);
+      if (subjects[s].impl->batch) {
+        submit(s, std::move(mine));
+        while (pool.next(tag, child, false)) take(tag, child);
+      } else {
+        for (std::size_t c : mine) {
+          submit(s, {c});
+          while (pool.next(tag, child, false)) take(tag, child);
+        }
+      }
     }
     batch.clear();
     if (!to_shrink.empty()) {

@@ -518,7 +518,9 @@ std::string catch2_snippet(const Input& input, std::string_view impl, std::strin
   const properties::Expectation kind = properties::parse_expectation(expect);
   std::string out;
   out += "#include <catch2/catch.hpp>\n\n";
-  out += "#include \"registry/registry.h\"\n";
+  // An external program is no registry entry: the test makes it from its spec (no limits).
+  const bool external = impl.substr(0, 5) == "exec:";
+  out += external ? "#include \"registry/exec.h\"\n" : "#include \"registry/registry.h\"\n";
   out += "#include \"properties/check.h\"\n\n";
   out += "TEST_CASE(\"" + escape(impl) + ": " + escape(what) + "\", \"[regression]\") {\n";
   out += "  circumspect::Input input;\n";
@@ -540,8 +542,12 @@ std::string catch2_snippet(const Input& input, std::string_view impl, std::strin
     options = "options";
   }
   out += "  const circumspect::Mesh mesh =\n";
-  out += "      circumspect::find_implementation(\"" + escape(impl) + "\")->triangulate(input, " +
-         options + ");\n";
+  if (external)
+    out += "      circumspect::exec_implementation(\"" + escape(impl) +
+           "\", {}).triangulate(input, " + options + ");\n";
+  else
+    out += "      circumspect::find_implementation(\"" + escape(impl) + "\")->triangulate(input, " +
+           options + ");\n";
   out += "  circumspect::properties::Expect expect;\n";
   out += "  expect.kind = circumspect::properties::Expectation::";
   out += properties::expectation_name(kind);

@@ -1,7 +1,8 @@
 #pragma once
-// Every triangulator circumspect can run, by name: ours (impl/), the peers (oracle/peers/) and,
-// later, external programs. The registry is the one place that sees both impl/ and the peers;
-// neither sees the other (DESIGN.md: independence is the architecture).
+// Every triangulator circumspect can run, by name: ours (impl/), the peers (oracle/peers/) and
+// external programs. The registry is the one place that sees both impl/ and the peers;
+// neither sees the other (DESIGN.md: independence is the architecture). External programs
+// ("exec:…", registry/exec.h) are made on demand from their spec, not listed here.
 
 #include <functional>
 #include <string>
@@ -25,6 +26,10 @@ struct Implementation {
   // What its meshes claim to be, as `circumspect check --expect` names it: "dt", "cdt" or
   // "quality". The campaign certifies each subject's meshes against this.
   std::string expect = "dt";
+  // Whether the campaign may run many small cases in one sandbox child (a fork costs more than
+  // a small case). False for an external program: its time limit is per case, and a batch of
+  // cases that each run to it would outlast the child's.
+  bool batch = true;
 };
 
 // In a fixed order: ours first, then the peers.

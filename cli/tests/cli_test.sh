@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Command-line contract tests (CLI.md): exit statuses, `FILE:LINE: reason` for every kind of bad
 # input, and the subcommands' output. Usage: cli_test.sh CIRCUMSPECT_BINARY SOURCE_DIR
+# [EXEC_PROGRAMS_DIR] (registry/tests/exec_programs/ as built: the exec: section needs it).
 set -u
 bin=$1
 src=$2
+progs=${3:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 passed=0
@@ -241,6 +243,61 @@ mkdir -p "$tmp/readable"
 expect 0 "" -- "$bin" corpus readable "$tmp/unit" -o "$tmp/readable"
 node=$(ls "$tmp/readable"/fuzz-*.node | head -1)
 grep -q '^1 1 2$' "$node" && pass || fail "corpus readable: $(cat "$node")"
+
+# exec: external programs (CLI.md). Bad specs are usage errors (2); `triangulate` through exec
+# writes the program's mesh; in `run` a program of each misbehaving kind is a finding (exit 3)
+# with its verdict named and its input saved, and `circumspect triangulate` itself passes.
+if [ -n "$progs" ]; then
+  expect 2 "unterminated ' quote" -- "$bin" run --impl "exec:$progs/segv.sh 'x" --no-corpus
+  expect 2 "no program 'circumspect-nonesuch' on PATH" -- \
+    "$bin" triangulate --impl exec:circumspect-nonesuch "$tmp/c4.node" "$tmp/x"
+  expect 2 "there is no exec: item" -- "$bin" run --impl dnc --expect cdt --no-corpus
+  expect 0 "" -- "$bin" triangulate --impl "exec:$bin triangulate --impl dnc" "$tmp/c4.node" \
+    "$tmp/viaexec"
+  expect 0 "" -- "$bin" check "$tmp/c4.node" "$tmp/viaexec"
+  expect 3 "exit status 7; it said: exit7: cannot triangulate" -- \
+    "$bin" triangulate --impl "exec:$progs/exit7.sh" "$tmp/c4.node" "$tmp/x"
+  # [families=F] [sizes=S] exec_run STATUS VERDICT DETAIL SPEC [RUN OPTIONS]: a small campaign
+  # of SPEC (uniform at 4 and 8 points) must end with STATUS; unless STATUS is 0 its finding is
+  # VERDICT with DETAIL, saved and readable again.
+  exec_run() {
+    local want=$1 verdict=$2 detail=$3 spec=$4
+    shift 4
+    rm -rf "$tmp/exec-found"
+    "$bin" run --impl "$spec" --no-corpus --families "${families:-uniform}" --sizes "${sizes:-4,8}" \
+      --seconds 60 --quiet \
+      --save "$tmp/exec-found" "$@" >"$tmp/out" 2>"$tmp/err"
+    local got=$? saved
+    saved=$(ls "$tmp/exec-found"/exec-*.node 2>/dev/null | head -1)
+    if [ "$got" -ne "$want" ]; then
+      fail "run $spec: exit $got, wanted $want: $(head -c 600 "$tmp/out") $(head -c 300 "$tmp/err")"
+    elif [ "$want" -eq 0 ]; then
+      grep -q ': 0 failed, 0 not run' "$tmp/out" && pass || fail "run $spec: $(cat "$tmp/out")"
+    elif ! grep -qF -- "FINDING 1: $spec: $verdict — $detail" "$tmp/out"; then
+      fail "run $spec: no '$verdict — $detail' finding: $(cat "$tmp/out")"
+    elif [ -z "$saved" ] || ! "$bin" triangulate --impl dnc "$saved" "$tmp/reread" 2>"$tmp/err"; then
+      fail "run $spec: finding not saved readable: $(ls "$tmp/exec-found" 2>&1) $(cat "$tmp/err")"
+    else
+      pass
+    fi
+  }
+  exec_run 3 crashed "crashed (signal 11, Segmentation fault)" "exec:$progs/segv.sh"
+  exec_run 3 crashed "exit status 7" "exec:$progs/exit7.sh"
+  exec_run 3 threw "unreadable output: output.ele:1:" "exec:$progs/garbage.sh"
+  exec_run 3 threw "unreadable output: output.node" "exec:$progs/silent.sh"
+  sizes=4 exec_run 3 out-of-memory "ran out of memory (limit 256 MB" "exec:$progs/exec_alloc" --memory-mb 256
+  sizes=4 exec_run 3 timed-out "timed out after 0.9 s" "exec:$progs/hang.sh $tmp/grandchild" \
+    --case-seconds 1 --no-shrink
+  # The last case's grandchild (hang.sh's background sleep) went with it.
+  if [ -s "$tmp/grandchild" ] && ! kill -0 "$(cat "$tmp/grandchild")" 2>/dev/null; then pass
+  else fail "hang.sh's grandchild $(cat "$tmp/grandchild" 2>/dev/null) outlived the run"; fi
+  exec_run 1 violation "valid:" "exec:$progs/exec_good --clockwise"
+  families=uniform,grid,kettner sizes=4,16,64 exec_run 0 "" "" "exec:$bin triangulate --impl dnc"
+  # A list may name ours first; the exec: item takes the rest of it, commas and all.
+  expect 0 "" -- "$bin" run --impl "dnc,exec:$progs/args.sh 'two words' \$HOME;*,x $bin triangulate --impl flip" \
+    --no-corpus --families grid --sizes 4,16 --quiet
+  grep -q "^grid *8 ok *8 ok" "$tmp/out" && pass || fail "dnc,exec: run: $(cat "$tmp/out")"
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
