@@ -293,6 +293,18 @@ if [ -n "$progs" ]; then
   else fail "hang.sh's grandchild $(cat "$tmp/grandchild" 2>/dev/null) outlived the run"; fi
   exec_run 1 violation "valid:" "exec:$progs/exec_good --clockwise"
   families=uniform,grid,kettner sizes=4,16,64 exec_run 0 "" "" "exec:$bin triangulate --impl dnc"
+  # A PSLG goes to the program as a .poly; --expect cdt certifies (and compares) its meshes so.
+  families=pslg-polygon-holes,pslg-crossing-stars sizes=8,24 exec_run 0 "" "" \
+    "exec:$bin triangulate --impl cdt" --expect cdt
+  # shrink against a program: its wrong mesh (a clockwise triangle) shrinks to one triangle, and
+  # the Catch2 test it prints makes the program from its spec.
+  "$bin" gen uniform --n 30 -o "$tmp/u30.node" >/dev/null
+  "$bin" shrink "$tmp/u30.node" --impl "exec:$progs/exec_good --clockwise" -o "$tmp/u30-small.node" \
+    >"$tmp/out" 2>"$tmp/err"
+  status=$?
+  points=$(grep -v '^#' "$tmp/u30-small.node" | head -1 | cut -d' ' -f1)
+  [ "$status" -eq 1 ] && [ "$points" -eq 3 ] && grep -qF 'circumspect::exec_implementation("exec:' "$tmp/out" \
+    && pass || fail "shrink exec: exit $status, $points points: $(head -c 400 "$tmp/out")"
   # A list may name ours first; the exec: item takes the rest of it, commas and all.
   expect 0 "" -- "$bin" run --impl "dnc,exec:$progs/args.sh 'two words' \$HOME;*,x $bin triangulate --impl flip" \
     --no-corpus --families grid --sizes 4,16 --quiet
