@@ -6,7 +6,9 @@
 // leave a CDT of its vertices. The bounds (min-angle, max-area, with the checker's excuses) are
 // checked when refinement ran to its end; a triangle left outside them is a finding unless refine
 // may give up there and said it did: the bound is above 20 degrees (Ruppert's proof covers about
-// 20.7) or the finest input feature is below 2^-40 of the coordinates (the checks' tolerance),
+// 20.7), the domain has a corner below 60 degrees, a crossing or a T-junction (where the proof
+// does not hold), or the finest input feature is below 2^-40 of the coordinates (the checks'
+// tolerance),
 // and refine counted a point it could not place or a subsegment it could not split (too short,
 // or encroached by a vertex at the scale of rounding).
 //
@@ -37,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -182,6 +185,73 @@ constexpr double kResolvedScale = 0x1p40;
 // Ruppert's proof covers about 20.7 degrees; the fuzzer's bounds are 0, 20, 25, 30, 33.
 constexpr double kProvenBound = 20;
 
+// Whether the domain has a corner where Ruppert's proof does not hold: two sides meeting below
+// 60 degrees (floating point, with a margin toward "small"), sides that overlap, cross or touch
+// anywhere but at a common end (every crossing and T-junction counts: conservative), or an input
+// point inside a side. The sides are the input segments and, where the hull bounds the domain
+// (--convex-hull, or no segments), the hull edges through every point on the hull (exact).
+bool small_input_angle(const Input& input, bool keep_convex_hull) {
+  const auto& pts = input.points;
+  std::vector<std::array<Point, 2>> sides;
+  for (const Segment& s : input.segments)
+    if (!(pts[s[0]] == pts[s[1]])) sides.push_back({pts[s[0]], pts[s[1]]});
+  if (keep_convex_hull || input.segments.empty()) {
+    std::vector<Point> p = pts;
+    std::sort(p.begin(), p.end(), [](const Point& a, const Point& b) {
+      return a.x < b.x || (a.x == b.x && a.y < b.y);
+    });
+    p.erase(std::unique(p.begin(), p.end()), p.end());
+    if (p.size() >= 3) {
+      std::vector<Point> hull;  // Andrew's monotone chain, keeping collinear points
+      for (int pass = 0; pass < 2; ++pass) {
+        const std::size_t base = hull.size();
+        for (const Point& q : p) {
+          while (hull.size() >= base + 2 &&
+                 oracle::orient2d(hull[hull.size() - 2], hull.back(), q) < 0)
+            hull.pop_back();
+          hull.push_back(q);
+        }
+        hull.pop_back();
+        std::reverse(p.begin(), p.end());
+      }
+      for (std::size_t i = 0; i < hull.size(); ++i)
+        if (!(hull[i] == hull[(i + 1) % hull.size()])) sides.push_back({hull[i], hull[(i + 1) % hull.size()]});
+    }
+  }
+  auto on_open = [](const Point& a, const Point& b, const Point& p) {
+    return !(p == a) && !(p == b) && oracle::orient2d(a, b, p) == 0 &&
+           std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+           std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+  };
+  for (const auto& [a, b] : sides)
+    for (const Point& p : pts)
+      if (on_open(a, b, p)) return true;
+  for (std::size_t i = 0; i < sides.size(); ++i)
+    for (std::size_t j = i + 1; j < sides.size(); ++j) {
+      const auto &[a, b] = sides[i];
+      const auto &[c, d] = sides[j];
+      const Point* common = nullptr;
+      const Point *x = nullptr, *y = nullptr;
+      if (a == c) common = &a, x = &b, y = &d;
+      else if (a == d) common = &a, x = &b, y = &c;
+      else if (b == c) common = &b, x = &a, y = &d;
+      else if (b == d) common = &b, x = &a, y = &c;
+      if (common) {
+        if (*x == *y) continue;  // the same side twice
+        const double ux = x->x - common->x, uy = x->y - common->y;
+        const double wx = y->x - common->x, wy = y->y - common->y;
+        const double angle = std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy);
+        if (!(angle >= std::numbers::pi / 3 + 1e-6)) return true;
+        continue;
+      }
+      const double o1 = oracle::orient2d(a, b, c), o2 = oracle::orient2d(a, b, d);
+      const double o3 = oracle::orient2d(c, d, a), o4 = oracle::orient2d(c, d, b);
+      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+        return true;  // a proper crossing (touching was found as a point inside a side)
+    }
+  return false;
+}
+
 std::string format_bounds(const Bounds& b) {
   return "# refine min-angle " + format_double(b.min_angle_deg) + " max-area " +
          format_double(b.max_area) + (b.keep_convex_hull ? " convex-hull" : "");
@@ -241,7 +311,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // bound or below the resolved scale, with the give-up reported (a point it could not place,
   // a subsegment it could not split). A silent miss, a miss where the proof holds, and every
   // other property are findings.
-  const bool guaranteed = unit.bounds.min_angle_deg <= kProvenBound && ratio <= kResolvedScale;
+  const bool guaranteed = unit.bounds.min_angle_deg <= kProvenBound && ratio <= kResolvedScale &&
+                          !small_input_angle(unit.input, unit.bounds.keep_convex_hull);
   const bool gave_up = stats.unplaceable + stats.unsplittable + stats.ulp_apexes > 0;
   const bool only_bounds = std::all_of(result.violations.begin(), result.violations.end(),
                                        [](const properties::Violation& v) {
