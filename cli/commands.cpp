@@ -88,20 +88,6 @@ std::vector<uint64_t> numbered(const std::vector<uint32_t>& ids, unsigned index_
   return out;
 }
 
-std::string describe(const properties::Violation& v, unsigned index_base) {
-  std::string out = v.property + ":";
-  auto list = [&](const char* what, const std::vector<uint32_t>& ids) {
-    if (ids.empty()) return;
-    out += std::string(" ") + what;
-    const std::vector<uint64_t> shown = numbered(ids, index_base);
-    for (std::size_t i = 0; i < shown.size(); ++i)
-      out += (i ? "," : " ") + std::to_string(shown[i]);
-  };
-  list("triangles", v.triangles);
-  list("vertices", v.vertices);
-  return out + ": " + v.reason;
-}
-
 void print_json(const properties::Report& report, unsigned index_base) {
   nlohmann::json violations = nlohmann::json::array();
   for (const auto& v : report.violations)
@@ -143,7 +129,8 @@ int run_check(const CheckArgs& args) {
   if (args.json) {
     print_json(report, index_base);
   } else {
-    for (const auto& v : report.violations) std::cout << describe(v, index_base) << '\n';
+    for (const auto& v : report.violations)
+      std::cout << properties::describe(v, index_base) << '\n';
     if (report.ok())
       std::cout << "OK\n";
     else

@@ -6,6 +6,7 @@ circumspect_add_library(properties SOURCES
   crossings.cpp
   context.cpp
   delaunay.cpp
+  describe.cpp
   domain.cpp
   euler.cpp
   hull.cpp

@@ -78,6 +78,11 @@ struct Report {
   bool ok() const { return violations.empty(); }
 };
 
+// One line, as `circumspect check` prints a violation:
+// "PROPERTY: triangles 3,4 vertices 7: reason", the lists shown from `index_base` (Expect's,
+// which the reason already uses).
+std::string describe(const Violation& violation, unsigned index_base = 0);
+
 // Runs the properties `expect` selects:
 //   dt         valid, vertices, euler, hull, delaunay
 //   cdt        valid, vertices, euler, constraints, domain, constrained-delaunay
