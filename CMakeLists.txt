@@ -33,3 +33,6 @@ add_subdirectory(cli)
 if(CIRCUMSPECT_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The installed CMake package: find_package(circumspect).
+include(cmake/install.cmake)

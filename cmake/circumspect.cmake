@@ -21,17 +21,28 @@ if(CIRCUMSPECT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Installed headers keep their part paths under this root (cmake/install.cmake), so that
+# #include "core/mesh.h" reads the same inside the tree and in a user's project.
+include(GNUInstallDirs)
+set(CIRCUMSPECT_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/circumspect)
+
 # circumspect_add_library(NAME SOURCES... [DEPS ...])
-#   One library per part, aliased as circumspect::NAME. The include root is the repository root,
-#   so a header is named by its part: #include "core/mesh.h".
+#   One library per part, aliased as circumspect::NAME, the name it is also installed under
+#   (EXPORT_NAME). The include root is the repository root, so a header is named by its part:
+#   #include "core/mesh.h". Every library is recorded in CIRCUMSPECT_LIBRARIES for install.cmake.
 function(circumspect_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(circumspect_${name} ${ARG_SOURCES})
   add_library(circumspect::${name} ALIAS circumspect_${name})
+  set_target_properties(circumspect_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(circumspect_${name} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CIRCUMSPECT_INSTALL_INCLUDEDIR}>)
+  # Our headers use C++20; a user's project that links us gets at least that.
+  target_compile_features(circumspect_${name} PUBLIC cxx_std_20)
   target_link_libraries(circumspect_${name} PUBLIC ${ARG_DEPS})
   circumspect_warnings(circumspect_${name})
+  set_property(GLOBAL APPEND PROPERTY CIRCUMSPECT_LIBRARIES ${name})
 endfunction()
 
 # circumspect_add_test(NAME LABEL SOURCES... [DEPS ...])
