@@ -1,13 +1,14 @@
 # `cmake --install BUILD --prefix P` gives a CMake package: find_package(circumspect) in a
 # user's project, then circumspect::properties, circumspect::fuzz, ... as inside this tree.
 #
-# Two export sets, so that a user pays only for the dependencies of what they link:
+# Three export sets, so that a user pays only for the dependencies of what they link:
 #   circumspectTargets         every library but the ones below (core, predicates, oracle,
 #                              properties, fuzz, impl_*): Boost headers and GMP.
 #   circumspectRegistryTargets component `registry`: peers, registry, campaign (CGAL, Qhull,
 #                              nlohmann-json).
+#   circumspectCatch2Targets   component `catch2`: the header-only matchers (Catch2 2.13).
 # circumspectConfig.cmake loads the first always and a component only when asked for:
-# find_package(circumspect REQUIRED COMPONENTS registry).
+# find_package(circumspect REQUIRED COMPONENTS catch2 registry).
 # The libraries are static by default, so their private dependencies (GMP for predicates,
 # nlohmann-json for campaign) are link dependencies of the package and found by the config too.
 
@@ -39,11 +40,17 @@ install(EXPORT circumspectRegistryTargets NAMESPACE circumspect::
   DESTINATION ${circumspect_cmake_dir})
 
 set(circumspect_components registry)
+if(TARGET circumspect_catch2)
+  install(TARGETS circumspect_catch2 EXPORT circumspectCatch2Targets)
+  install(EXPORT circumspectCatch2Targets NAMESPACE circumspect::
+    DESTINATION ${circumspect_cmake_dir})
+  list(APPEND circumspect_components catch2)
+endif()
 
 # Headers keep their part paths: P/include/circumspect/properties/check.h. Every header of a
 # part is installed (public headers include detail ones and template implementations); tests
 # and fuzz targets are not part of the package.
-foreach(part core predicates oracle impl properties registry fuzz)
+foreach(part core predicates oracle impl properties registry fuzz testing)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${part} DESTINATION ${CIRCUMSPECT_INSTALL_INCLUDEDIR}
     FILES_MATCHING PATTERN "*.h"
     PATTERN tests EXCLUDE

@@ -1,0 +1,1 @@
+circumspect_add_test(testing_tests testing SOURCES catch2_test.cpp DEPS circumspect::catch2)
