@@ -35,5 +35,11 @@ if(CIRCUMSPECT_BENCH)
   add_subdirectory(bench)
 endif()
 
-# The installed CMake package: find_package(circumspect).
+# The installed CMake package (find_package(circumspect)), and the examples/ project that CI
+# builds against it: scripts/examples.sh installs this build into a temporary prefix.
 include(cmake/install.cmake)
+if(CIRCUMSPECT_TESTS)
+  add_test(NAME examples.installed_package
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/examples.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(examples.installed_package PROPERTIES LABELS examples TIMEOUT 600)
+endif()

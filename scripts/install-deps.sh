@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build g++ git
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev
   catch2 libcli11-dev nlohmann-json3-dev libqhull-dev
+  libgtest-dev
   clang libclang-rt-14-dev
 )
 
