@@ -78,7 +78,8 @@ TEST_CASE("PassesCheck holds a mesh to a min-angle bound", "[testing]") {
   // Every angle of the Delaunay kite is at least 2·atan(1/2) ≈ 53.13°.
   const Input input = kite();
   const Mesh mesh = kite_mesh(input, true);
-  REQUIRE_THAT(mesh, PassesCheck(input, Expect{.kind = Expectation::dt, .min_angle_deg = 53}));
+  // The form catch2.h shows: designated initializers straight into the parameter.
+  REQUIRE_THAT(mesh, PassesCheck(input, {.kind = Expectation::dt, .min_angle_deg = 53}));
 
   const auto matcher = PassesCheck(input, Expect{.kind = Expectation::dt, .min_angle_deg = 54});
   REQUIRE_FALSE(matcher.match(mesh));
