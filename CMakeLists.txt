@@ -29,7 +29,5 @@ add_subdirectory(impl)
 add_subdirectory(properties)
 add_subdirectory(registry)
 add_subdirectory(fuzz)
+add_subdirectory(bench)  # circumspect::bench always (the CLI's `bench`); the programs if CIRCUMSPECT_BENCH
 add_subdirectory(cli)
-if(CIRCUMSPECT_BENCH)
-  add_subdirectory(bench)
-endif()

@@ -1,9 +1,9 @@
 // Benchmark: the constrained triangulator `cdt` side by side with CGAL's constrained Delaunay
 // triangulation (`cgal-cdt`), in one run on the same PSLG. For each input it prints the best of
-// R runs (default 5) of each, the ratio cdt / cgal-cdt, segments per second (input segments over
-// the whole triangulation time, points included, as a user sees it), and cdt's own split of the
-// time into points and segments; both meshes are then certified with the exact `cdt` check
-// (untimed), so a fast wrong answer cannot pass unnoticed.
+// R runs (default 5) of each (CPU time, measured by bench/measure.h), the ratio cdt / cgal-cdt,
+// segments per second (input segments over the whole triangulation time, points included, as a
+// user sees it), and cdt's own split of the time into points and segments; both meshes are then
+// certified with the exact `cdt` check (untimed), so a fast wrong answer cannot pass unnoticed.
 //
 //   bench_cdt [--family pslg-points-segments,pslg-star-polygon] [--n 100000] [--repeat R]
 //             [--convex-hull]
@@ -11,74 +11,25 @@
 // The two inputs are the defaults: 10^5 uniform points with 10^4 non-crossing segments
 // (pslg-points-segments) and a simple polygon of 10^5 vertices (pslg-star-polygon).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <string>
 #include <vector>
 
+#include "bench/heap.h"
+#include "bench/measure.h"
 #include "fuzz/generators.h"
 #include "impl/cdt/cdt.h"
-#include "properties/check.h"
 #include "registry/registry.h"
 
-namespace {
-
 using namespace circumspect;
-using Clock = std::chrono::steady_clock;
-
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    std::size_t end = list.find(',', start);
-    if (end == std::string::npos) end = list.size();
-    if (end > start) out.push_back(list.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
-
-struct Measure {
-  double seconds = 1e300;
-  Mesh mesh;
-  std::string error;
-};
-
-Measure best_of(const Implementation& impl, const Input& input, const Options& options,
-                int repeat) {
-  Measure m;
-  for (int r = 0; r < repeat; ++r) {
-    const auto start = Clock::now();
-    try {
-      m.mesh = impl.triangulate(input, options);
-    } catch (const std::exception& e) {
-      m.error = std::string("threw: ") + e.what();
-      return m;
-    }
-    m.seconds = std::min(m.seconds, std::chrono::duration<double>(Clock::now() - start).count());
-  }
-  return m;
-}
-
-std::string verdict(const Input& input, const Measure& m, bool keep_hull) {
-  if (!m.error.empty()) return m.error.substr(0, 100);
-  properties::Expect expect;
-  expect.kind = properties::Expectation::cdt;
-  expect.keep_convex_hull = keep_hull;
-  const properties::Report report = properties::check(input, m.mesh, expect);
-  return report.ok() ? "certified"
-                     : "FLAGGED: " + report.violations[0].property + ": " +
-                           report.violations[0].reason.substr(0, 80);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
+  bench::keep_freed_memory();
   std::vector<std::string> families = {"pslg-points-segments", "pslg-star-polygon"};
   std::vector<std::size_t> sizes = {100'000};
-  int repeat = 5;
+  bench::RunLimits limits;
+  limits.repeat = 5;
   Options options;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -92,12 +43,13 @@ int main(int argc, char** argv) {
     }
     const std::string value = argv[++i];
     if (flag == "--family") {
-      families = split(value);
+      families = bench::split_list(value);
     } else if (flag == "--n") {
       sizes.clear();
-      for (const auto& s : split(value)) sizes.push_back(std::strtoull(s.c_str(), nullptr, 10));
+      for (const auto& s : bench::split_list(value))
+        sizes.push_back(std::strtoull(s.c_str(), nullptr, 10));
     } else if (flag == "--repeat") {
-      repeat = std::max(1, std::atoi(value.c_str()));
+      limits.repeat = std::max(1, std::atoi(value.c_str()));
     } else {
       std::fprintf(stderr, "bench_cdt: unknown option %s\n", flag.c_str());
       return 2;
@@ -122,8 +74,10 @@ int main(int argc, char** argv) {
     for (std::size_t n : sizes) {
       const Input input = fuzz::find_family(family)->generate(n, 1);
       cgal->triangulate(input, options);  // warm-up: the heap grows to its working size once
-      const Measure base = best_of(*cgal, input, options, repeat);
-      const Measure mine = best_of(*ours, input, options, repeat);
+      const bench::Measurement base =
+          bench::measure(*cgal, input, options, bench::expectation_for(*cgal, options), limits);
+      const bench::Measurement mine =
+          bench::measure(*ours, input, options, bench::expectation_for(*ours, options), limits);
       impl::CdtStats stats;
       impl::cdt(input, options, &stats);
       const double segments = static_cast<double>(input.segments.size());
@@ -132,8 +86,7 @@ int main(int argc, char** argv) {
                   base.seconds * 1e3, mine.seconds * 1e3, mine.seconds / base.seconds,
                   segments / mine.seconds, stats.point_seconds * 1e3,
                   stats.segment_seconds * 1e3, static_cast<unsigned long long>(stats.steiner),
-                  verdict(input, base, options.keep_convex_hull).c_str(),
-                  verdict(input, mine, options.keep_convex_hull).c_str());
+                  base.verdict().c_str(), mine.verdict().c_str());
       std::fflush(stdout);
     }
   }

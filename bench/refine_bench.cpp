@@ -33,25 +33,22 @@
 //                 1 + 0.3·w_i, w a random walk (std::mt19937_64 seeded 1, each step
 //                 (u − 0.5)·2π/n with u = (bits >> 11)·2^-53, then the linear drift removed so
 //                 that w_n = w_0 = 0): mild turns, no input angle below 60° (checked, printed).
-#include <sys/resource.h>
-#include <time.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <numbers>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bench/measure.h"
 #include "core/io.h"
 #include "fuzz/sandbox.h"
 #include "impl/cdt/refine.h"
@@ -253,50 +250,34 @@ struct Subject {
   std::function<Mesh(const Input&, const Options&, impl::RefineStats*)> run;
 };
 
-// Resident set size now, kB (from /proc/self/statm), or 0 when unreadable.
-long resident_kb() {
-  std::ifstream statm("/proc/self/statm");
-  long size = 0, resident = 0;
-  if (!(statm >> size >> resident)) return 0;
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
-}
-
-double cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-// The runs of one case, in this (child) process: the first, cold, then up to `repeat` − 1
-// more (the heap warm), best time kept, while a run takes below a quarter of the limit (so that
-// the repeats and the analysis fit in it: a case that runs out did so in its first run). With an
-// expectation, the first mesh is then analysed.
+// The runs of one case, in this (child) process, measured by bench/measure.h: the first, cold,
+// then up to `repeat` − 1 more (the heap warm), best time kept, while the runs so far took below
+// a quarter of the limit (so that the repeats and the analysis fit in it: a case that runs out
+// did so in its first run). With an expectation, the mesh is then analysed. CPU time is the one
+// reported: the code is single-threaded, so on an idle machine it is the wall time, and on a
+// shared one it is the time that stays comparable.
 std::string timed_runs(const Subject& subject, const Input& input, const Options& options,
                        const properties::Expect* expect, int repeat, double limit) {
-  const long before_kb = resident_kb();
   impl::RefineStats stats;
-  double wall = 1e300, cpu = 1e300;
-  // Wall and CPU time of one run: the code is single-threaded, so on an idle machine they
-  // agree, and on a shared one the CPU time is the one that stays comparable.
-  auto timed = [&](impl::RefineStats* into) {
-    const auto start = Clock::now();
-    const double cpu_start = cpu_seconds();
-    Mesh mesh = subject.run(input, options, into);
-    cpu = std::min(cpu, cpu_seconds() - cpu_start);
-    wall = std::min(wall, std::chrono::duration<double>(Clock::now() - start).count());
-    return mesh;
-  };
-  const Mesh mesh = timed(&stats);
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  int runs = 1;
-  for (; runs < repeat && wall < limit / 4; ++runs) timed(nullptr);
+  bool first = true;  // the first run's account is the one kept (every run gives the same)
+  Implementation runner{subject.name, ImplKind::refine, "", [&](const Input& in, const Options& o) {
+                          impl::RefineStats* into = first ? &stats : nullptr;
+                          first = false;
+                          return subject.run(in, o, into);
+                        }};
+  bench::RunLimits limits;
+  limits.repeat = repeat;
+  limits.seconds = limit / 4;
+  const bench::Measurement m = bench::time_runs(runner, input, options, limits);
+  if (!m.failure.empty()) throw std::runtime_error(m.failure);  // the sandbox reports it
+  const Mesh& mesh = m.mesh;
   Fields out;
-  out["seconds"] = format_double(cpu);
-  out["wall_seconds"] = format_double(wall);
-  out["runs"] = std::to_string(runs);
-  // The child starts with the parent's resident pages; the peak above them is the first run's.
-  out["peak_kb"] = count_text(static_cast<uint64_t>(std::max(0L, usage.ru_maxrss - before_kb)));
+  out["seconds"] = format_double(m.seconds);
+  out["wall_seconds"] = format_double(m.wall_seconds);
+  out["runs"] = std::to_string(m.runs);
+  // The heap high-water of a run above the heap in use when it started (bench/heap.h).
+  out["peak_kb"] =
+      m.peak_bytes < 0 ? "nan" : count_text(static_cast<uint64_t>(m.peak_bytes) / 1024);
   out["triangles"] = count_text(mesh.triangles.size());
   if (expect) {
     analyse(input, mesh, *expect, out);
@@ -476,7 +457,7 @@ void speed(Bench bench, const Input& input, const Subject& ours, const Subject& 
               format_double(area).c_str());
   std::printf("cgal-mesh gets the area through its adapter as an edge bound sqrt(4·A/√3). "
               "Times: best of %d, ms, CPU and wall; ns per triangle from the CPU time. Peak "
-              "memory: the child's peak resident set above what it inherited, MB. Limit %g s "
+              "memory: the heap high-water of a run above the heap in use before it, MB. Limit %g s "
               "a case.\n\n",
               bench.repeat, bench.limit);
   std::printf("| subject | triangles | CPU (ms) | wall (ms) | ns / triangle | "
