@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(circumspect main.cpp commands.cpp)
-target_link_libraries(circumspect PRIVATE circumspect::registry circumspect::properties circumspect::campaign circumspect::fuzz
+add_executable(circumspect main.cpp commands.cpp bench.cpp)
+target_link_libraries(circumspect PRIVATE circumspect::bench circumspect::registry circumspect::properties circumspect::campaign circumspect::fuzz
   circumspect::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(circumspect PRIVATE CIRCUMSPECT_VERSION="${PROJECT_VERSION}"
   CIRCUMSPECT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/corpus")

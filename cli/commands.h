@@ -79,4 +79,16 @@ struct CorpusArgs {
 };
 int run_corpus_readable(const CorpusArgs& args);
 
+struct BenchArgs {
+  std::string impls;                            // comma list, "all", or empty (the dt ones)
+  std::string sizes = "10000,100000,1000000";   // comma list
+  std::string families = "uniform,grid";        // comma list
+  uint64_t seed = 1;
+  int repeat = 3;
+  double seconds = 10;                          // no further run once the runs took this long
+  Options options;                              // --min-angle, --max-area, --convex-hull
+  bool markdown = false, quiet = false;
+};
+int run_bench(const BenchArgs& args);
+
 }  // namespace circumspect::cli

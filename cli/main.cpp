@@ -155,6 +155,32 @@ void add_corpus(CLI::App& app, cli::CorpusArgs& args) {
   cmd->require_subcommand(1);
 }
 
+void add_bench(CLI::App& app, cli::BenchArgs& args) {
+  auto* cmd = app.add_subcommand(
+      "bench", "Time implementations side by side on the same points in one process: ns/point, "
+               "peak heap, the ratio to the CGAL peer of their kind, and the exact check's verdict");
+  cmd->add_option("--impl", args.impls, "implementations, comma-separated, or 'all' (default: "
+                                        "every dt implementation and peer); each is compared "
+                                        "with cgal, cgal-cdt or cgal-mesh by its kind");
+  cmd->add_option("--n", args.sizes, "point counts, comma-separated")->capture_default_str();
+  cmd->add_option("--family", args.families, "families, comma-separated (`gen --list`)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args.seed, "random seed of the families")->capture_default_str();
+  cmd->add_option("--repeat", args.repeat, "runs of each, the best counts")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--seconds", args.seconds, "no further run once the runs of one "
+                                             "implementation on one input took this long (CPU)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--min-angle", args.options.min_angle_deg, "refiners: smallest angle (degrees)")
+      ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--max-area", args.options.max_area, "refiners: largest triangle area")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--convex-hull", args.options.keep_convex_hull,
+                "constrained: keep the exterior (the whole convex hull minus the holes)");
+  cmd->add_flag("--markdown", args.markdown, "print Markdown tables (as in the README)");
+  cmd->add_flag("--quiet", args.quiet, "no progress on stderr");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,6 +205,8 @@ int main(int argc, char** argv) {
   add_render(app, render);
   cli::CorpusArgs corpus;
   add_corpus(app, corpus);
+  cli::BenchArgs bench;
+  add_bench(app, bench);
 
   try {
     app.parse(argc, argv);
@@ -193,5 +221,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("shrink")) return cli::run_shrink(shrink);
   if (app.got_subcommand("render")) return cli::run_render(render);
   if (app.got_subcommand("corpus")) return cli::run_corpus_readable(corpus);
+  if (app.got_subcommand("bench")) return cli::run_bench(bench);
   return cli::run_check(check);
 }

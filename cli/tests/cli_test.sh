@@ -242,5 +242,18 @@ expect 0 "" -- "$bin" corpus readable "$tmp/unit" -o "$tmp/readable"
 node=$(ls "$tmp/readable"/fuzz-*.node | head -1)
 grep -q '^1 1 2$' "$node" && pass || fail "corpus readable: $(cat "$node")"
 
+# bench: one Markdown table, the baseline (cgal) first with ratio 1.00, every row certified and as
+# wide as the header; unknown names are usage errors that name them.
+expect 0 "" -- "$bin" bench --n 200 --impl dnc,cgal --family uniform --markdown
+{ [ "$(wc -l <"$tmp/out")" -eq 4 ] \
+  && head -1 "$tmp/out" | grep -qxF '| family | n | implementation | ns/point | / cgal | growth from previous n | peak heap bytes/point | runs | verdict |' \
+  && sed -n 2p "$tmp/out" | grep -qx '|---|---:|---|---:|---:|---:|---:|---:|---|' \
+  && sed -n 3p "$tmp/out" | grep -qE '^\| uniform \| 200 \| cgal \| [0-9]+ \| 1\.00 \| — \| [0-9]+ \| 3 \| certified \|$' \
+  && sed -n 4p "$tmp/out" | grep -qE '^\| uniform \| 200 \| dnc \| [0-9]+ \| [0-9]+\.[0-9]{2} \| — \| [0-9]+ \| 3 \| certified \|$'; } \
+  && pass || fail "bench --markdown: $(cat "$tmp/out")"
+expect 2 "no implementation named 'nope'" -- "$bin" bench --n 20 --impl dnc,nope --family uniform
+expect 2 "no family named 'nope'" -- "$bin" bench --n 20 --impl dnc --family uniform,nope
+expect 2 "--n wants point counts" -- "$bin" bench --n 20,x --impl dnc --family uniform
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
