@@ -21,9 +21,13 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
 ours_dt=bowyer-watson,dnc,flip,sweep,lift
+# The degenerate families without qhull: on rounded-circle at 10^5 points one Qhull run had
+# taken over 4 minutes of CPU when it was stopped (and bench has no time limit, it runs in one
+# process); Qhull's answers on these families are oracle/tests/peers_test.cpp's subject.
+# Without collinear: CGAL takes quadratic time on it (17.6 s at 10^5).
 declare -A args=(
   [dt]="--impl $ours_dt,cgal,qhull --family uniform,grid --n 10000,100000,1000000"
-  [dt-degenerate]="--impl $ours_dt,cgal,qhull --n 100000 --family grid-rotated,grid-duplicates,lattice-circle,nested-circles,rectangles,collinear-hull,exact-lines,kettner,rounded-circle,large-offset,huge,clusters,convex,mixture"
+  [dt-degenerate]="--impl $ours_dt,cgal --n 100000 --family grid-rotated,grid-duplicates,lattice-circle,nested-circles,rectangles,collinear-hull,exact-lines,kettner,rounded-circle,large-offset,huge,clusters,convex,mixture"
   [cdt]="--impl cdt,cgal-cdt --family pslg-points-segments,pslg-star-polygon --n 100000 --repeat 5"
 )
 order=(dt dt-degenerate cdt)
