@@ -64,7 +64,7 @@ Measurement time_runs(const Implementation& impl, const Input& input, const Opti
     if (heap_counted()) m.peak_bytes = std::max(m.peak_bytes, heap_peak() - before);
     m.seconds = std::min(m.seconds, cpu);
     m.wall_seconds = std::min(m.wall_seconds, wall);
-    spent += cpu;
+    spent += wall;
     ++m.runs;
   }
   m.triangles = m.mesh.triangles.size();

@@ -20,7 +20,9 @@ namespace circumspect::bench {
 
 struct RunLimits {
   int repeat = 3;        // runs at most; the best one counts
-  double seconds = 10;   // no further run starts once the runs so far took this long (CPU)
+  // No further run starts once the runs so far took this long, wall time: it bounds how long a
+  // caller waits (and keeps the repeats inside a child's wall-time limit, bench_refine).
+  double seconds = 10;
 };
 
 struct Measurement {

@@ -169,7 +169,7 @@ void add_bench(CLI::App& app, cli::BenchArgs& args) {
   cmd->add_option("--repeat", args.repeat, "runs of each, the best counts")
       ->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--seconds", args.seconds, "no further run once the runs of one "
-                                             "implementation on one input took this long (CPU)")
+                                             "implementation on one input took this long (wall)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--min-angle", args.options.min_angle_deg, "refiners: smallest angle (degrees)")
       ->check(CLI::Range(0.0, 60.0));
