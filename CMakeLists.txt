@@ -29,11 +29,9 @@ add_subdirectory(impl)
 add_subdirectory(properties)
 add_subdirectory(registry)
 add_subdirectory(fuzz)
+add_subdirectory(bench)  # circumspect::bench always (the CLI's `bench`); the programs if CIRCUMSPECT_BENCH
 add_subdirectory(cli)
 add_subdirectory(testing)
-if(CIRCUMSPECT_BENCH)
-  add_subdirectory(bench)
-endif()
 
 # The installed CMake package (find_package(circumspect)), and the examples/ project that CI
 # builds against it: scripts/examples.sh installs this build into a temporary prefix.

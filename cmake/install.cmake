@@ -21,6 +21,12 @@ get_property(circumspect_libraries GLOBAL PROPERTY CIRCUMSPECT_LIBRARIES)
 set(circumspect_base_targets "")
 set(circumspect_registry_targets "")
 foreach(name IN LISTS circumspect_libraries)
+  # circumspect::bench is the `circumspect bench` command's measuring piece, not for users: its
+  # heap.cpp replaces malloc and friends (to count the heap), which no user's program should
+  # get by linking a library.
+  if(name STREQUAL "bench")
+    continue()
+  endif()
   if(name IN_LIST circumspect_registry_libraries)
     list(APPEND circumspect_registry_targets circumspect_${name})
   else()
