@@ -86,6 +86,11 @@ class Refiner : public Builder<K> {
     rstats_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     this->output(mesh);
+    // The pieces of the hull edges that bound the domain are listed as segments too, as
+    // Triangle's -c lists the hull: split and rounded, they are what the checks' tolerance
+    // recognises as the hull (properties/constraints.cpp, listed edges within T of one).
+    std::sort(hull_pieces_.begin(), hull_pieces_.end());
+    mesh.segments.insert(mesh.segments.end(), hull_pieces_.begin(), hull_pieces_.end());
     return mesh;
   }
 
@@ -148,6 +153,7 @@ class Refiner : public Builder<K> {
       if (t == kNone) fail("a protected hull edge is no edge");
       this->set_fixed(t, i, false);
       owner_.erase(key);
+      hull_pieces_.push_back({static_cast<uint32_t>(key >> 32), static_cast<uint32_t>(key & 0xffffffffu)});
     }
   }
 
@@ -654,6 +660,7 @@ class Refiner : public Builder<K> {
   uint32_t base_ = 0;             // vertices below it existed before refinement
   std::vector<uint32_t> vseg_;    // per vertex: the side (owner) a refinement split put it on
   uint32_t hull_sides_ = 0;       // protected hull edges so far
+  std::vector<Segment> hull_pieces_;  // the protected hull edges, for the output
   std::vector<uint8_t> apex_;     // per vertex: apex
   std::unordered_map<uint64_t, uint32_t> meet_;  // pair of sides below 60 degrees -> their apex
   std::size_t steiner_ = 0;       // points refinement added

@@ -2,8 +2,8 @@
 // uniform points, at 20 and 30 degrees, carved and keeping the hull, the exact checkers certify
 // the quality properties (valid, vertices, euler, constraints through the rounded split points,
 // domain, constrained-delaunay, min-angle with its excuse near input angles below 60 degrees),
-// except the angle bound on near-crossings (features a few ulps wide) and all of the nearly
-// parallel bundles (open, see below);
+// except on near-crossings and nearly parallel bundles (features a few ulps wide), where a
+// bound may be missed only where refine reported giving up, and its budget is smaller;
 // with an area bound too; the Steiner budget stops cleanly; and the bound is reached where no
 // input angle excuses anything.
 #include <catch2/catch.hpp>
@@ -101,11 +101,6 @@ TEST_CASE("refine is registered as a refiner that claims quality", "[refine]") {
 TEST_CASE("refine: every PSLG family at 20 and 30 degrees is certified", "[refine]") {
   for (const auto& family : fuzz::families()) {
     if (!family.pslg && family.name != "uniform") continue;
-    // Open (issue 8): bundles of segments a few ulps apart, refined, give chains of rounded
-    // split points within T of both segments of a bundle, and the checks cannot tell the
-    // chains apart (constraints, domain and constrained-delaunay flag the mesh from 100 points
-    // on). Kept out until the tolerance tells neighbouring segments apart.
-    if (family.name == "pslg-nearly-parallel") continue;
     for (std::size_t n : {3, 10, 100, 1000})
       for (uint64_t seed : {1, 2})
         for (double angle : {20.0, 30.0})
@@ -113,18 +108,29 @@ TEST_CASE("refine: every PSLG family at 20 and 30 degrees is certified", "[refin
             const Input in = family.generate(n, seed);
             INFO(family.name << " n=" << n << " seed=" << seed << " --min-angle " << angle
                              << (keep ? " --convex-hull" : ""));
-            // Features a few ulps wide (a segment ending an ulp from another) cannot be refined
-            // in doubles: there refine leaves triangles
-            // below the bound or cascades until its budget (a smaller one here), and must end
-            // with a valid constrained Delaunay mesh (README: what is guaranteed).
-            const bool ulp_features = family.name == "pslg-near-crossing";
+            // Features a few ulps wide (a segment ending an ulp from another, bundles of
+            // segments ulps apart) cannot be refined in doubles: there refine leaves triangles
+            // below the bound, and says so, or cascades until its budget (a smaller one here),
+            // and must end with a valid constrained Delaunay mesh (README: what is guaranteed).
+            const bool ulp_features =
+                family.name == "pslg-near-crossing" || family.name == "pslg-nearly-parallel";
             const Refined r = refine(in, angle, 0, keep, ulp_features ? 20'000 : 200'000);
             INFO("smallest angle " << smallest_angle(r.mesh) << ", Steiner points "
                                    << r.mesh.vertices.size() - in.points.size());
             if (!ulp_features) CHECK_FALSE(r.stats.stopped);
-            const properties::Report report = certify(in, r.mesh, ulp_features ? 0 : angle, 0, keep);
+            const properties::Report report =
+                certify(in, r.mesh, r.stats.stopped ? 0 : angle, 0, keep);
             INFO(summary(report));
-            REQUIRE(report.ok());
+            if (!ulp_features) {
+              REQUIRE(report.ok());
+              continue;
+            }
+            // A missed bound only where refine reported giving up; everything else holds.
+            const uint64_t gave_up = r.stats.unplaceable + r.stats.unsplittable + r.stats.ulp_apexes;
+            for (const auto& v : report.violations) {
+              INFO(v.property << ": " << v.reason);
+              CHECK((v.property == "min-angle" && gave_up > 0));
+            }
           }
   }
 }
