@@ -34,9 +34,14 @@ for target in "${targets[@]}"; do
     echo "fuzz.sh: $binary is not built" >&2
     exit 2
   fi
+  # libFuzzer's -timeout is for hangs. fuzz_refine refines up to 2·10^4 Steiner points and
+  # certifies the mesh exactly, which under ASan takes up to about 9 s on a quiet machine (0.6 s
+  # optimised, no sanitizer); 10 s stopped a run on such a unit while builds ran beside it.
+  timeout=10
+  [ "$target" = fuzz_refine ] && timeout=30
   scratch=$(mktemp -d)
   echo "-- $target: ${seconds}s"
-  if ! "$binary" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=4096 \
+  if ! "$binary" -max_total_time="$seconds" -print_final_stats=1 -timeout="$timeout" -rss_limit_mb=4096 \
       -artifact_prefix="$findings/$target-" "$scratch" "$root/corpus/$target" \
       >"$fuzz_build/$target.log" 2>&1; then
     echo "FINDING in $target (log: $fuzz_build/$target.log):"
