@@ -26,7 +26,8 @@
 // Together these make the covered region the domain, with one known gap: an uncovered region
 // that a segment missing from the mesh (exempt in constraints.h because it lies in a hole)
 // splits further is taken as one region, so a seed in one part vouches for all of it.
-// A seed exactly on the boundary counts as seeding the uncovered side and floods nothing.
+// A seed exactly on the boundary counts as seeding the uncovered side and floods nothing; so does
+// a seed within T of an input segment (the boundary along it is rounded within T), for (2).
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +39,7 @@
 #include "properties/checkers.h"
 #include "properties/constraints.h"
 #include "properties/hull.h"
+#include "properties/segment_index.h"
 
 namespace circumspect::properties::detail {
 namespace {
@@ -341,6 +343,19 @@ void check_holes(Context& ctx, const std::vector<int>& orientation, Violations& 
     }
 }
 
+// Whether s lies within T of an input segment (oracle::within_tolerance): the mesh's boundary
+// along a segment is a chain of points rounded within T of it, so such a seed lies on neither
+// side of it at the scale the checks resolve, as a seed exactly on the boundary.
+bool near_a_segment(const Context& ctx, const std::optional<SegmentIndex>& index, const Point& s) {
+  const std::size_t n = ctx.input.points.size();
+  for (uint32_t k : index->near(s)) {
+    const auto [i, j] = ctx.input.segments[k];
+    if (i < n && j < n && oracle::within_tolerance(ctx.input.points[i], ctx.input.points[j], s))
+      return true;
+  }
+  return false;
+}
+
 bool on_any_cycle(const Context& ctx, const Point& s) {
   for (const Cycle& cy : ctx.cycles) {
     bool on = false;
@@ -373,11 +388,14 @@ void check_domain(Context& ctx, Violations& out) {
     return;
   }
   auto on_hull = check_boundary_edges(ctx, out);
+  std::optional<SegmentIndex> segments;
   for (std::size_t s = 0; s < ctx.input.holes.size(); ++s) {
     const Point& seed = ctx.input.holes[s];
     if (!std::isfinite(seed.x) || !std::isfinite(seed.y) || on_any_cycle(ctx, seed) ||
         outside_hull(ctx.mesh.vertices, ctx.hull(), seed))
       continue;
+    if (!segments) segments.emplace(ctx.input, ctx.points.rep);
+    if (near_a_segment(ctx, segments, seed)) continue;
     flood_from_seed(ctx, s, out);
   }
   std::vector<int> orientation;

@@ -217,3 +217,29 @@ TEST_CASE("domain: a seed outside the hull seeds nothing, even where a rounded s
   INFO(dump(r));
   CHECK(flags(r, "domain", "hole seed 0 lies in triangle", {1}));
 }
+
+TEST_CASE("domain: a seed within the tolerance of a segment seeds neither side of it",
+          "[properties][domain]") {
+  // The triangle A B C, carved by its three segments, inside the hull A D B C. Segment A B is
+  // split at S, 10^-13 beyond it toward D (within the stated tolerance), so the mesh A S C,
+  // S B C covers a sliver of the carved exterior. (The fuzz_refine finding cbbba487: a seed
+  // ulps outside a segment, covered once the segment's split point was rounded toward it.)
+  const Point A{0, 0}, B{3, 1}, C{0, 3}, D{3, -2}, S{1, 1.0 / 3 - 1e-13};
+  REQUIRE(oracle::orient2d(A, B, S) < 0);
+  const std::vector<Triangle> tris{{0, 4, 2}, {4, 1, 2}};
+  Mesh m = mesh_of({A, B, C, D, S}, tris);
+  const Point beyond{1.5, 0.5 - 1e-14};  // outside A B, inside triangle S B C
+  REQUIRE(oracle::orient2d(A, B, beyond) < 0);
+  REQUIRE(oracle::orient2d(S, B, beyond) > 0);
+  Input in{{A, B, C, D}, {{0, 1}, {1, 2}, {2, 0}}, {beyond}};
+  for (auto kind : {Expectation::cdt, Expectation::quality}) {
+    auto r = check_as(in, m, kind);
+    INFO(dump(r));
+    CHECK(!flags(r, "domain", "hole seed"));
+  }
+  // A seed farther from the segment than the tolerance, in the same triangle, is flagged.
+  in.holes = {{1.5, 0.52}};
+  auto r = check_as(in, m, Expectation::cdt);
+  INFO(dump(r));
+  CHECK(flags(r, "domain", "hole seed 0 lies in triangle", {1}));
+}
