@@ -27,7 +27,8 @@
 // that a segment missing from the mesh (exempt in constraints.h because it lies in a hole)
 // splits further is taken as one region, so a seed in one part vouches for all of it.
 // A seed exactly on the boundary counts as seeding the uncovered side and floods nothing; so does
-// a seed within T of an input segment (the boundary along it is rounded within T), for (2).
+// a seed within T of an input segment (the boundary along it is rounded within T), for (2), and
+// for (3) it seeds every uncovered region whose boundary passes within T of it, on either side.
 
 #include <algorithm>
 #include <cmath>
@@ -202,11 +203,25 @@ bool open_to_outside(const Context& ctx, const std::vector<Point>& poly, std::si
   return false;
 }
 
-bool seeded(const Context& ctx, const std::vector<Point>& region) {
+// Whether s lies within T of an edge of the closed polygon `ring` (exact).
+bool near_ring(const std::vector<Point>& ring, const Point& s) {
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    if (oracle::within_tolerance(ring[i], ring[(i + 1) % ring.size()], s)) return true;
+  return false;
+}
+
+// The seeds within T of an input segment (near_a_segment): they flood nothing (rule (2)) and
+// vouch for every uncovered region whose boundary passes within T of them, on either side of
+// it, since that boundary is rounded within T of the segment.
+using Fringe = std::vector<Point>;
+
+bool seeded(const Context& ctx, const std::vector<Point>& region, const Fringe& fringe) {
   for (const Point& s : ctx.input.holes) {
     bool on = false;
     if (winding(region, s, on) != 0 || on) return true;
   }
+  for (const Point& s : fringe)
+    if (near_ring(region, s)) return true;
   return false;
 }
 
@@ -246,7 +261,8 @@ std::vector<uint32_t> run_triangles(const Context& ctx, const Cycle& cy, std::si
 
 // A counter-clockwise cycle that touches the hull nowhere: the region between is exterior if
 // carving and some hull edge is not on a segment; otherwise it needs a seed outside the cycle.
-void check_floating(Context& ctx, const Cycle& cy, Violations& out, std::size_t& slivers) {
+void check_floating(Context& ctx, const Cycle& cy, const Fringe& fringe, Violations& out,
+                    std::size_t& slivers) {
   std::vector<Point> hull_poly;
   for (uint32_t v : ctx.hull()) hull_poly.push_back(ctx.at(v));
   if (carving(ctx) && open_to_outside(ctx, hull_poly, 0)) return;
@@ -266,6 +282,9 @@ void check_floating(Context& ctx, const Cycle& cy, Violations& out, std::size_t&
     int wh = winding(hull_poly, s, on_h);
     if (!on_c && wc == 0 && (wh != 0 || on_h)) return;
   }
+  ring.pop_back();  // closed above for the tolerance test
+  for (const Point& s : fringe)
+    if (near_ring(ring, s)) return;
   out.add(kDomain, run_triangles(ctx, cy, 0, cy.vertices.size()), ctx.vids(cy.vertices),
           "gap: the region between the hull and the boundary cycle through vertex " +
               ctx.vname(cy.vertices[0]) + " holds no hole seed");
@@ -273,14 +292,14 @@ void check_floating(Context& ctx, const Cycle& cy, Violations& out, std::size_t&
 
 // (3), pockets: each maximal run of non-hull edges of a counter-clockwise cycle.
 void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hull,
-                   const std::vector<int>& orientation, Violations& out) {
+                   const std::vector<int>& orientation, const Fringe& fringe, Violations& out) {
   std::size_t slivers = 0;
   for (std::size_t c = 0; c < ctx.cycles.size(); ++c) {
     const Cycle& cy = ctx.cycles[c];
     const std::size_t k = cy.vertices.size();
     if (orientation[c] <= 0) continue;
     if (std::none_of(on_hull[c].begin(), on_hull[c].end(), [](uint8_t b) { return b; })) {
-      check_floating(ctx, cy, out, slivers);
+      check_floating(ctx, cy, fringe, out, slivers);
       continue;
     }
     for (std::size_t first = 0; first < k; ++first) {
@@ -290,7 +309,7 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
       std::size_t m = (last + k - first) % k + 1;
       std::vector<Point> poly = pocket(ctx, cy, first, last);
       if (carving(ctx) && open_to_outside(ctx, poly, m)) continue;
-      if (seeded(ctx, poly)) continue;
+      if (seeded(ctx, poly, fringe)) continue;
       if (tolerance_sliver(poly, m)) {
         ++slivers;
         continue;
@@ -311,7 +330,8 @@ void check_pockets(Context& ctx, const std::vector<std::vector<uint8_t>>& on_hul
 }
 
 // (3), holes: the region inside each clockwise cycle must be the innermost cycle around a seed.
-void check_holes(Context& ctx, const std::vector<int>& orientation, Violations& out) {
+void check_holes(Context& ctx, const std::vector<int>& orientation, const Fringe& fringe,
+                 Violations& out) {
   const auto& pts = ctx.lpoints();
   const std::size_t m = ctx.cycles.size();
   std::vector<int> depth(m, 0);
@@ -333,6 +353,12 @@ void check_holes(Context& ctx, const std::vector<int>& orientation, Violations& 
       if (w != 0 && (innermost == SIZE_MAX || depth[j] > depth[innermost])) innermost = j;
     }
     if (innermost != SIZE_MAX) has_seed[innermost] = 1;
+  }
+  for (std::size_t j = 0; j < m && !fringe.empty(); ++j) {
+    std::vector<Point> ring;
+    for (uint32_t v : ctx.cycles[j].vertices) ring.push_back(pts[v]);
+    for (const Point& s : fringe)
+      if (near_ring(ring, s)) has_seed[j] = 1;
   }
   for (std::size_t j = 0; j < m; ++j)
     if (orientation[j] < 0 && !has_seed[j]) {
@@ -373,7 +399,7 @@ void check_empty(Context& ctx, Violations& out) {
   std::vector<Point> hull_poly;
   for (uint32_t v : ctx.hull()) hull_poly.push_back(ctx.at(v));
   if (carving(ctx) && open_to_outside(ctx, hull_poly, 0)) return;
-  if (seeded(ctx, hull_poly)) return;
+  if (seeded(ctx, hull_poly, {})) return;
   out.add(kDomain, {}, ctx.hull(),
           "gap: the mesh has no triangles, but the convex hull of the input holds no hole seed" +
               std::string(carving(ctx) ? " and its boundary is all on segments"
@@ -389,19 +415,23 @@ void check_domain(Context& ctx, Violations& out) {
   }
   auto on_hull = check_boundary_edges(ctx, out);
   std::optional<SegmentIndex> segments;
+  Fringe fringe;
   for (std::size_t s = 0; s < ctx.input.holes.size(); ++s) {
     const Point& seed = ctx.input.holes[s];
     if (!std::isfinite(seed.x) || !std::isfinite(seed.y) || on_any_cycle(ctx, seed) ||
         outside_hull(ctx.mesh.vertices, ctx.hull(), seed))
       continue;
     if (!segments) segments.emplace(ctx.input, ctx.points.rep);
-    if (near_a_segment(ctx, segments, seed)) continue;
+    if (near_a_segment(ctx, segments, seed)) {
+      fringe.push_back(seed);
+      continue;
+    }
     flood_from_seed(ctx, s, out);
   }
   std::vector<int> orientation;
   for (const Cycle& cy : ctx.cycles) orientation.push_back(simple_orientation(ctx.lpoints(), cy));
-  check_holes(ctx, orientation, out);
-  check_pockets(ctx, on_hull, orientation, out);
+  check_holes(ctx, orientation, fringe, out);
+  check_pockets(ctx, on_hull, orientation, fringe, out);
 }
 
 }  // namespace circumspect::properties::detail

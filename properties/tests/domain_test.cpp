@@ -243,3 +243,25 @@ TEST_CASE("domain: a seed within the tolerance of a segment seeds neither side o
   INFO(dump(r));
   CHECK(flags(r, "domain", "hole seed 0 lies in triangle", {1}));
 }
+
+TEST_CASE("domain: a seed within the tolerance of a hole's boundary seeds that hole",
+          "[properties][domain]") {
+  // The seed of the inner square [2, 4]² lies 10^-15 below its bottom edge, in the covered ring:
+  // at the rounding scale it seeds the hole (and floods nothing). (The fuzz_refine finding
+  // 8aa6cc10: a seed ulps from a segment, on the kept side of the rounded split points, so the
+  // eaten region on the other side seemed to hold no seed.)
+  Input in = framed_hole();
+  auto tris = delaunay_of(in.points);
+  std::erase_if(tris, inner);
+  in.holes = {{3, 2 - 1e-15}};
+  REQUIRE(oracle::orient2d(in.points[4], in.points[5], in.holes[0]) < 0);
+  auto r = check_as(in, mesh_of(in.points, tris), Expectation::cdt);
+  INFO(dump(r));
+  CHECK(r.ok());
+  // Farther than the tolerance: the hole holds no seed, and the seed floods the ring.
+  in.holes = {{3, 1.9}};
+  auto r2 = check_as(in, mesh_of(in.points, tris), Expectation::cdt);
+  INFO(dump(r2));
+  CHECK(flags(r2, "domain", "holds no hole seed"));
+  CHECK(flags(r2, "domain", "hole seed 0 lies in triangle"));
+}
