@@ -280,7 +280,9 @@ void check_floating(Context& ctx, const Cycle& cy, const Fringe& fringe, Violati
     bool on_c = false, on_h = false;
     int wc = winding(ctx.lpoints(), cy, s, on_c);
     int wh = winding(hull_poly, s, on_h);
-    if (!on_c && wc == 0 && (wh != 0 || on_h)) return;
+    // On the cycle counts too: a seed exactly on the boundary seeds the uncovered side, here
+    // the outside of this counter-clockwise cycle (a seed at a vertex where it touches the hull).
+    if ((on_c || wc == 0) && (wh != 0 || on_h)) return;
   }
   ring.pop_back();  // closed above for the tolerance test
   for (const Point& s : fringe)

@@ -265,3 +265,27 @@ TEST_CASE("domain: a seed within the tolerance of a hole's boundary seeds that h
   CHECK(flags(r2, "domain", "holds no hole seed"));
   CHECK(flags(r2, "domain", "hole seed 0 lies in triangle"));
 }
+
+TEST_CASE("domain: the region between the hull and a covered island needs a seed",
+          "[properties][domain]") {
+  // Keeping the hull [0, 6]², only the island [2, 4]² (bounded by segments) is covered: the
+  // region around it is uncovered and must be seeded. A seed exactly on the island's boundary
+  // seeds it (the fuzz_refine finding c48d938a: the seed was an input vertex where the covered
+  // region touched the hull).
+  Input in = framed_hole();
+  in.segments = {{4, 5}, {5, 6}, {6, 7}, {7, 4}};
+  std::vector<Triangle> island;
+  for (const auto& t : delaunay_of(in.points))
+    if (inner(t)) island.push_back(t);
+  REQUIRE(island.size() == 2);
+  in.holes.clear();
+  auto r = check_hull_domain(in, mesh_of(in.points, island), Expectation::cdt);
+  INFO(dump(r));
+  CHECK(flags(r, "domain", "gap: the region between the hull and the boundary cycle"));
+  for (Point seed : {Point{1, 1}, Point{2, 2}, Point{3, 2}}) {
+    in.holes = {seed};
+    auto r2 = check_hull_domain(in, mesh_of(in.points, island), Expectation::cdt);
+    INFO("seed " << seed.x << " " << seed.y << "\n" << dump(r2));
+    CHECK(!flags(r2, "domain", "gap"));
+  }
+}
