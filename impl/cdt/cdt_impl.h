@@ -813,8 +813,9 @@ class Builder {
     legalize_all();
   }
 
-  // Lawson on any set of edges: a flip queues its quadrilateral's four outer edges.
-  void legalize_all() {
+  // Lawson on any set of edges: a flip queues its quadrilateral's four outer edges. `flipped`,
+  // when given, receives both triangles of every flip (refine re-examines them).
+  void legalize_all(std::vector<uint32_t>* flipped = nullptr) {
     const uint64_t limit = budget() * 8;
     uint64_t steps = 0;
     while (!stack_.empty()) {
@@ -827,6 +828,7 @@ class Builder {
       flip(t, i, u, j);
       ++stats_.segment_flips;
       stack_.insert(stack_.end(), {{t, 0}, {t, 2}, {u, 0}, {u, 2}});
+      if (flipped) flipped->insert(flipped->end(), {t, u});
     }
   }
 

@@ -408,34 +408,21 @@ class Refiner : public Builder<K> {
     return true;
   }
 
-  // Lawson over every edge of the triangles around a split point v, its spokes included,
-  // pushing the four outer edges of each flipped quadrilateral. legalize_around tests only the
+  // Lawson (legalize_all) over every edge of the triangles around a split point v, its spokes
+  // included. legalize_around tests only the
   // edges opposite v, which suffices for a point inside the triangles it splits; a split point
   // rounded off its edge beside a nearly flat triangle may lie outside that triangle's
   // circumcircle (whose arc beyond the edge is closer than an ulp), and a spoke to it is then
   // not locally Delaunay (the fuzz_refine finding overlap-not-cdt-c6b9, near two segments that
   // overlap within ulps). Restores (R2); the flipped triangles are re-examined for (R3).
   void legalize_star(uint32_t v) {
-    std::vector<std::pair<uint32_t, int>> edges;
+    stack_.clear();
     this->rotate(v, [&](uint32_t t) {
-      for (int i = 0; i < 3; ++i) edges.push_back({t, i});
+      for (int i = 0; i < 3; ++i) stack_.push_back({t, i});
       return false;
     });
     std::vector<uint32_t> changed;
-    const uint64_t limit = this->budget();
-    uint64_t steps = 0;
-    while (!edges.empty()) {
-      const auto [t, i] = edges.back();
-      edges.pop_back();
-      if (++steps > limit) fail("flipping around a split point ran out of its step budget");
-      int j = -1;
-      if (!this->flippable(t, i, j)) continue;
-      const uint32_t u = tris_[t].n[i];
-      this->flip(t, i, u, j);
-      ++rstats_.cdt.segment_flips;
-      edges.insert(edges.end(), {{t, 0}, {t, 2}, {u, 0}, {u, 2}});
-      changed.insert(changed.end(), {t, u});
-    }
+    this->legalize_all(&changed);
     for (uint32_t t : changed) {
       if (!kept(t)) continue;
       consider(t);
