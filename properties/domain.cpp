@@ -374,12 +374,11 @@ void check_holes(Context& ctx, const std::vector<int>& orientation, const Fringe
 // Whether s lies within T of an input segment (oracle::within_tolerance): the mesh's boundary
 // along a segment is a chain of points rounded within T of it, so such a seed lies on neither
 // side of it at the scale the checks resolve, as a seed exactly on the boundary.
-bool near_a_segment(const Context& ctx, const std::optional<SegmentIndex>& index, const Point& s) {
-  const std::size_t n = ctx.input.points.size();
-  for (uint32_t k : index->near(s)) {
+// (The index leaves out segments with an index out of range.)
+bool near_a_segment(const Context& ctx, const SegmentIndex& index, const Point& s) {
+  for (uint32_t k : index.near(s)) {
     const auto [i, j] = ctx.input.segments[k];
-    if (i < n && j < n && oracle::within_tolerance(ctx.input.points[i], ctx.input.points[j], s))
-      return true;
+    if (oracle::within_tolerance(ctx.input.points[i], ctx.input.points[j], s)) return true;
   }
   return false;
 }
@@ -424,7 +423,7 @@ void check_domain(Context& ctx, Violations& out) {
         outside_hull(ctx.mesh.vertices, ctx.hull(), seed))
       continue;
     if (!segments) segments.emplace(ctx.input, ctx.points.rep);
-    if (near_a_segment(ctx, segments, seed)) {
+    if (near_a_segment(ctx, *segments, seed)) {
       fringe.push_back(seed);
       continue;
     }

@@ -408,17 +408,19 @@ class Refiner : public Builder<K> {
     return true;
   }
 
-  // Lawson (legalize_all) over every edge of the triangles around a split point v, its spokes
-  // included. legalize_around tests only the
-  // edges opposite v, which suffices for a point inside the triangles it splits; a split point
+  // Lawson (legalize_all) from the spokes of a split point v, after legalize_around has made the
+  // edges opposite v legal. legalize_around tests only those, which suffices for a point inside
+  // the triangles it splits; a split point
   // rounded off its edge beside a nearly flat triangle may lie outside that triangle's
   // circumcircle (whose arc beyond the edge is closer than an ulp), and a spoke to it is then
   // not locally Delaunay (the fuzz_refine finding overlap-not-cdt-c6b9, near two segments that
   // overlap within ulps). Restores (R2); the flipped triangles are re-examined for (R3).
   void legalize_star(uint32_t v) {
     stack_.clear();
+    // Each spoke once: in the counter-clockwise triangle t with v = t.v[k], the edge opposite
+    // t.v[next3(k)] is the spoke to t.v[prev3(k)].
     this->rotate(v, [&](uint32_t t) {
-      for (int i = 0; i < 3; ++i) stack_.push_back({t, i});
+      stack_.push_back({t, next3(tris_[t].index(v))});
       return false;
     });
     std::vector<uint32_t> changed;
