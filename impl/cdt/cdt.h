@@ -1,9 +1,10 @@
 #pragma once
 // `cdt`: the constrained Delaunay triangulation of a planar straight-line graph (points,
 // segments, holes), built from its own incremental Delaunay triangulation: points inserted one
-// at a time by Lawson flips along a Morton curve, then each segment forced in by flipping the
-// edges it crosses (Sloan's swap, the seeds' algorithms 4.1–4.3), then every unconstrained edge
-// made locally Delaunay again, then the holes and the exterior eaten (Triangle's virus).
+// at a time by Lawson flips in a biased randomized order, then each segment forced in by
+// flipping the edges it crosses (Sloan's swap, the seeds' algorithms 4.1–4.3), then every
+// unconstrained edge made locally Delaunay again, then the holes and the exterior eaten
+// (Triangle's virus).
 // Triangles with three vertices and three neighbour links, ghost triangles outside the hull.
 //
 // The rules (ARCHITECTURE.md, "Constrained triangulation"):
@@ -52,6 +53,7 @@ struct CdtStats {
   uint64_t snapped = 0;        // crossings taken at an end of a piece instead (see above)
   uint64_t induced = 0;        // of which at crossings the input segments do not have
   uint64_t point_flips = 0;    // Lawson flips while inserting points
+  uint64_t locate_steps = 0;   // triangles visited by point location (input and Steiner points)
   uint64_t segment_flips = 0;  // flips forcing segments in and restoring the CDT
   uint64_t eaten = 0;          // triangles removed (holes, exterior)
   double point_seconds = 0;    // sort and point insertion

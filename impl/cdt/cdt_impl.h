@@ -84,21 +84,10 @@ inline uint64_t edge_key(uint32_t a, uint32_t b) {
 }
 
 // Monotone and gapless map of the finite doubles onto unsigned integers, -0 and +0 together:
-// consecutive doubles map to consecutive integers (the Morton key orders by it; ulps_apart counts
-// with it).
+// consecutive doubles map to consecutive integers (ulps_apart counts with it).
 inline uint64_t order_bits(double x) {
   const uint64_t b = std::bit_cast<uint64_t>(x);
   return (b >> 63) ? ~b + 1 : (b | (uint64_t{1} << 63));
-}
-
-inline uint64_t spread32(uint64_t x) {
-  x &= 0xffffffffULL;
-  x = (x | (x << 16)) & 0x0000ffff0000ffffULL;
-  x = (x | (x << 8)) & 0x00ff00ff00ff00ffULL;
-  x = (x | (x << 4)) & 0x0f0f0f0f0f0f0f0fULL;
-  x = (x | (x << 2)) & 0x3333333333333333ULL;
-  x = (x | (x << 1)) & 0x5555555555555555ULL;
-  return x;
 }
 
 // Where a located point lies.
@@ -117,7 +106,7 @@ class Builder {
 
   Mesh run() {
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<uint32_t> order = distinct_in_morton_order();
+    std::vector<uint32_t> order = distinct_in_insertion_order();
     stats_.points = order.size();
     const bool two_d = insert_points(order);
     const auto t1 = std::chrono::steady_clock::now();
@@ -137,7 +126,19 @@ class Builder {
  protected:  // refine_impl.h (the refinement mode) extends the builder
   // ---- points -----------------------------------------------------------------------------
 
-  std::vector<uint32_t> distinct_in_morton_order() {
+  // The insertion order: a biased randomized insertion order (BRIO, Amenta, Choi and Rote 2003)
+  // whose rounds are each put in a kd-median curve order. A point's round comes from a hash of
+  // its index, geometric from the last (about n/2, n/4, ... points), which keeps the expected
+  // number of flips per point constant whatever the input's order in space: a curve order alone
+  // inserts convex or nearly collinear input (the parabola, points spread along the axes by
+  // mixed magnitudes) so that each point flips a long fan, quadratic in n. Within a round,
+  // halving by the median, alternately in x and y, and reversing the second half's direction on
+  // the other axis, keeps consecutive points close; it compares coordinates only, so it adapts
+  // to any spread of magnitudes (an ulp grid beside far points, 1e-150 beside 1e150), where a
+  // curve over quantised coordinates puts whole clusters in one cell. The order decides how long
+  // walks and flip sequences are, never the triangulation: every decision is a kernel sign.
+  // Deterministic: the hash is splitmix64 and std::nth_element depends only on its input.
+  std::vector<uint32_t> distinct_in_insertion_order() {
     const std::size_t n = pts_.size();
     rep_.resize(n);
     std::vector<uint32_t> idx(n);
@@ -148,8 +149,8 @@ class Builder {
       if (p.y != q.y) return p.y < q.y;
       return a < b;
     });
-    std::vector<std::pair<uint64_t, uint32_t>> keyed;
-    keyed.reserve(n);
+    std::vector<Ranked> ranked;
+    ranked.reserve(n);
     for (std::size_t k = 0; k < n; ++k) {
       const uint32_t i = idx[k];
       if (k > 0 && pts_[i] == pts_[idx[k - 1]]) {
@@ -157,14 +158,53 @@ class Builder {
         continue;
       }
       rep_[i] = i;
-      keyed.push_back({spread32(order_bits(pts_[i].x) >> 32) |
-                           (spread32(order_bits(pts_[i].y) >> 32) << 1),
-                       i});
+      ranked.push_back({pts_[i], i, brio_round(i)});
     }
-    std::sort(keyed.begin(), keyed.end());
-    std::vector<uint32_t> order(keyed.size());
-    for (std::size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const Ranked& a, const Ranked& b) { return a.round < b.round; });
+    for (std::size_t b = 0, e = 0; b < ranked.size(); b = e) {
+      for (e = b + 1; e < ranked.size() && ranked[e].round == ranked[b].round;) ++e;
+      median_order(ranked.data() + b, ranked.data() + e, 0, false, false);
+    }
+    std::vector<uint32_t> order(ranked.size());
+    for (std::size_t k = 0; k < ranked.size(); ++k) order[k] = ranked[k].index;
     return order;
+  }
+
+  struct Ranked {
+    Point p;
+    uint32_t index;
+    uint32_t round;
+  };
+
+  // Round 0 ... kRounds; P(round = kRounds - r) = 2^-(r+1) (the count of trailing ones of a hash).
+  static constexpr uint32_t kRounds = 20;
+  static uint32_t brio_round(uint32_t i) {
+    uint64_t z = i + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return kRounds - std::min(kRounds, static_cast<uint32_t>(std::countr_one(z)));
+  }
+
+  // Orders [b, e) by recursive median halving on `axis` (0 = x, 1 = y); `down_x`, `down_y` say
+  // that this range runs that axis downward. The second half runs the other axis the other way,
+  // so each half starts where the one before it ended. Depth at most log2(e - b).
+  static void median_order(Ranked* b, Ranked* e, int axis, bool down_x, bool down_y) {
+    if (e - b <= 2) return;
+    Ranked* m = b + (e - b) / 2;
+    const bool down = axis == 0 ? down_x : down_y;
+    std::nth_element(b, m, e, [axis, down](const Ranked& u, const Ranked& v) {
+      const double a = axis == 0 ? u.p.x : u.p.y, c = axis == 0 ? v.p.x : v.p.y;
+      return down ? c < a : a < c;
+    });
+    if (axis == 0) {
+      median_order(b, m, 1, down_x, down_y);
+      median_order(m, e, 1, down_x, !down_y);
+    } else {
+      median_order(b, m, 0, down_x, down_y);
+      median_order(m, e, 0, !down_x, down_y);
+    }
   }
 
   // False when the distinct points are fewer than three or all collinear.
@@ -240,6 +280,7 @@ class Builder {
     uint32_t t = start, prev = kNone;
     const uint64_t limit = budget();
     for (uint64_t step = 0; step < limit; ++step) {
+      ++stats_.locate_steps;
       const Tri& T = tris_[t];
       const int g = T.index(kGhost);
       if (g >= 0) {

@@ -62,7 +62,7 @@ class Refiner : public Builder<K> {
                            B::shortest(bound) + ")");
     if (!(options_.max_area >= 0))
       throw InputError("", 0, "refine: the maximum area must not be negative");
-    std::vector<uint32_t> order = this->distinct_in_morton_order();
+    std::vector<uint32_t> order = this->distinct_in_insertion_order();
     rstats_.cdt.points = order.size();
     Mesh mesh;
     mesh.vertices = input_.points;

@@ -336,6 +336,29 @@ TEST_CASE("cdt: degenerate point sets", "[impl][cdt]") {
   CHECK(problems(dup, d, true) == "");
 }
 
+// Counts, not times (the machines are shared): a curve order alone made the parabola cost
+// about n/2 flips per point (quadratic, 81 s at 10^5 points) and mixed magnitudes 53 flips and
+// 160 walk steps per point (20 s, the campaign's time-out); an ulp grid beside far points fell
+// into one curve cell, 250 steps per point. The BRIO keeps flips near 3 per point everywhere.
+// The walk on mixed magnitudes still grows with n (points hug the axes, and a kd-median order
+// cannot follow a nearly one-dimensional chain at every scale): 48 steps per point at 2000
+// points, 157 at 20000, so that family has its own bound.
+TEST_CASE("cdt: the insertion order keeps flips and walks short on every point family",
+          "[impl][cdt]") {
+  for (const auto& family : fuzz::families()) {
+    if (family.pslg) continue;
+    Input in{family.generate(20000, 1).points, {}, {}};
+    impl::CdtStats stats;
+    impl::cdt(in, Options{}, &stats);
+    const double n = static_cast<double>(stats.points);
+    INFO(family.name << ": " << stats.points << " points, " << stats.point_flips << " flips, "
+                     << stats.locate_steps << " walk steps");
+    CHECK(static_cast<double>(stats.point_flips) <= 4 * n);
+    const double steps = family.name == "mixed-magnitudes" ? 200 : 25;
+    CHECK(static_cast<double>(stats.locate_steps) <= steps * n);
+  }
+}
+
 TEST_CASE("cdt: deterministic", "[impl][cdt]") {
   Input in = with_random_segments(fuzz::find_family("uniform")->generate(300, 9).points, 100, 4);
   const Mesh a = impl::cdt(in, Options{}), b = impl::cdt(in, Options{});
