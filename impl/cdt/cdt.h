@@ -21,7 +21,9 @@
 //     the nearest end of the two pieces (it lies within a few ulps of both), and options.warn
 //     names it. So is a second crossing of two pieces of a pair that has crossed already (two
 //     straight segments cross once; pieces bent past each other by rounding would otherwise
-//     cross again and again): at most one Steiner point per crossing pair. With
+//     cross again and again): at most one Steiner point per crossing pair. So is the crossing
+//     of a segment with one on the line of a segment it has crossed (collinear segments are
+//     crossed at one exact point, which pieces bent differently would round apart). With
 //     options.allow_steiner false, the first crossing is an InputError naming both segments.
 //     When a rounded point lands exactly on a vertex, that vertex is used (no new point); when
 //     it is within 4 ulps (in both coordinates) of an end of either segment, that end is taken

@@ -561,7 +561,17 @@ class Builder {
   // The pairs of input segments (edge_key of their numbers) whose crossing has been made, at a
   // Steiner point or at a vertex it snapped to: both chains pass through it. Two segments cross
   // at most once, so a later crossing of their pieces is one the rounding made (cross()).
-  using CrossedPairs = std::unordered_set<uint64_t>;
+  // `partners` lists, per segment, those it has crossed: a segment on the same line as one of
+  // them (collinear segments, overlapping or not) crosses it at that same point.
+  struct CrossedPairs {
+    std::unordered_set<uint64_t> pairs;
+    std::unordered_map<uint32_t, std::vector<uint32_t>> partners;
+    void add(uint32_t s1, uint32_t s2) {
+      if (!pairs.insert(edge_key(s1, s2)).second) return;
+      partners[s1].push_back(s2);
+      partners[s2].push_back(s1);
+    }
+  };
 
   void insert_segments() {
     std::vector<Piece> pieces;
@@ -728,8 +738,14 @@ class Builder {
     // ulp wide, made a new crossing of the same two pieces at every Steiner point, without end:
     // corpus/fuzz_cdt/fuzz-54ca95458350ef7a.poly).
     const uint64_t pair = edge_key(piece.owner, other);
-    const bool again = crossed.count(pair) > 0;
-    const bool induced = again || !originals_cross(piece.owner, other);
+    const bool again = crossed.pairs.count(pair) > 0;
+    // The exact crossing point of two lines is one point: if a segment on the line of one has
+    // crossed the other, so has this pair, there (three segments at one crossing, two of them
+    // collinear: rounded from different pieces the two crossings fell 5 ulps apart, and the
+    // refiner's shells around both cascaded into hundreds of vertices within 1e-9:
+    // corpus/fuzz_refine/segment-end-carved-5664635f8b17.poly).
+    const uint32_t same_line = again ? kNone : crossed_on_the_same_line(piece.owner, other, crossed);
+    const bool induced = again || same_line != kNone || !originals_cross(piece.owner, other);
     if (snap == kNone && induced) {
       // Distances in doubles, scaled by one power of two so that no product overflows (any
       // finite double is valid input): they only choose; every sign after this is exact.
@@ -760,13 +776,16 @@ class Builder {
       }
       nearest = std::max(ulps_apart(x.x, pts_[snap].x), ulps_apart(x.y, pts_[snap].y));
     }
-    if (!induced) crossed.insert(pair);
+    if (!induced) crossed.add(piece.owner, other);
     if (snap != kNone) {
       ++stats_.snapped;
       if (induced) ++stats_.induced;
       warn(segment_name(piece.owner) + " and " + segment_name(other) +
-           (again     ? " cross at a vertex already, but a piece of one, bent at a rounded "
-                        "intersection, crosses the other again"
+           (again ? " cross at a vertex already, but a piece of one, bent at a rounded "
+                    "intersection, crosses the other again"
+            : same_line != kNone
+                ? " cross where " + segment_name(same_line) +
+                      ", on the same line as one of them, crosses the other already"
             : induced ? " do not cross, but a piece of one, bent at a rounded intersection, "
                         "crosses the other"
                       : " cross") +
@@ -794,6 +813,24 @@ class Builder {
     work_.push_back({s, d, other});
     work_.push_back({s, piece.b, piece.owner});
     work_.push_back({piece.a, s, piece.owner});
+  }
+
+  // A segment on the line of s1 that has crossed s2, or on the line of s2 that has crossed s1;
+  // kNone if none (or either is not an input segment).
+  uint32_t crossed_on_the_same_line(uint32_t s1, uint32_t s2, const CrossedPairs& crossed) const {
+    if (s1 == kNone || s2 == kNone) return kNone;
+    auto on_line_of = [&](uint32_t u, uint32_t s) {
+      const Point &a = pts_[input_.segments[s][0]], &b = pts_[input_.segments[s][1]];
+      return K::orient2d(a, b, pts_[input_.segments[u][0]]) == 0 &&
+             K::orient2d(a, b, pts_[input_.segments[u][1]]) == 0;
+    };
+    for (auto [s, other] : {std::pair{s1, s2}, std::pair{s2, s1}}) {
+      const auto it = crossed.partners.find(other);
+      if (it == crossed.partners.end()) continue;
+      for (uint32_t u : it->second)
+        if (u != s && on_line_of(u, s)) return u;
+    }
+    return kNone;
   }
 
   bool originals_cross(uint32_t s1, uint32_t s2) const {

@@ -271,6 +271,47 @@ TEST_CASE("cdt: two segments cross once, and a later crossing of their bent piec
   }
 }
 
+TEST_CASE("cdt: a segment crossing two collinear segments at their common point makes one vertex",
+          "[impl][cdt]") {
+  // Shrunk from corpus/fuzz_refine/fuzz-collinear-crossing-5664635f8b17.poly. Segments 0 and 3
+  // are collinear and overlap; segments 1 and 2 each cross both, at one exact point per line,
+  // and cross each other. Segment 1 crosses segment 2 first, so segment 2's pieces are bent,
+  // and its two crossings with the collinear pair, rounded from different pieces, fell 5 ulps
+  // apart (one more than the snap distance): two Steiner points 1.8e-14 apart, around which the
+  // refiner's shells cascaded into hundreds of vertices.
+  Input in{{{58.19300856437896, -32.71749211936677},
+            {66, 2},
+            {32, 96},
+            {32, 32},
+            {83.53919422201713, 22.50971921779299},
+            {55.621728023239385, 80.44340261837992},
+            {56.90736829380917, 23.862955249506577},
+            {53.05044748209981, 193.6042973561266}},
+           {{0, 5}, {3, 4}, {1, 2}, {6, 7}},
+           {}};
+  REQUIRE(Exact::orient2d(in.points[0], in.points[5], in.points[6]) == 0);
+  REQUIRE(Exact::orient2d(in.points[0], in.points[5], in.points[7]) == 0);
+  for (Kernel k : {Kernel::robust, Kernel::exact}) {
+    std::vector<std::string> warnings;
+    Options o = hull_kept();
+    o.kernel = k;
+    o.warn = [&](const std::string& w) { warnings.push_back(w); };
+    impl::CdtStats stats;
+    const Mesh m = impl::cdt(in, o, &stats);
+    // Three Steiner points: 1 x 2, and 1 and 2 each x the collinear pair (one point each).
+    CHECK(stats.steiner == 3);
+    for (std::size_t i = 0; i < m.vertices.size(); ++i)
+      for (std::size_t j = i + 1; j < m.vertices.size(); ++j) {
+        const Point &p = m.vertices[i], &q = m.vertices[j];
+        INFO("vertices " << i << " and " << j);
+        CHECK(std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) > 1e-9);
+      }
+    CHECK(std::count_if(warnings.begin(), warnings.end(), [](const std::string& w) {
+            return w.find("on the same line as one of them") != std::string::npos;
+          }) == 2);
+  }
+}
+
 TEST_CASE("cdt: --no-steiner rejects a crossing and names both segments", "[impl][cdt]") {
   Input in{{{0, 0}, {4, 0}, {4, 4}, {0, 4.1}}, {{0, 2}, {1, 3}}, {}};
   Options o;
