@@ -38,6 +38,9 @@
 //     such as a segment ending an ulp from another, cannot be resolved in doubles), and so does
 //     a vertex within 2^-40 of a subsegment's line, which does not count as encroaching it
 //     (splits would follow it down to an ulp): each such pair left in the mesh is counted;
+//     before refining, such a vertex on another segment (a segment ending an ulp from another,
+//     or from the hull) has the subsegment bent through it instead (refine_impl.h), which
+//     leaves no sliver there;
 //   - options.max_steiner bounds the points refinement adds: reaching it stops cleanly with a
 //     warning, the mesh as it is (still a valid CDT of its vertices, every segment present).
 // Constructed points are rounded: a split point lies within a few ulps of its segment, which
@@ -64,6 +67,7 @@ struct RefineStats {
   uint64_t unplaceable = 0;     // bad triangles left because no point could be placed
   uint64_t unsplittable = 0;    // encroached subsegments left (too short, or no valid split point)
   uint64_t ulp_apexes = 0;      // subsegments left encroached by a vertex at the scale of rounding
+  uint64_t bent = 0;            // subsegments bent through such a vertex before refining
   bool stopped = false;         // options.max_steiner reached
   double seconds = 0;           // refinement alone
 };

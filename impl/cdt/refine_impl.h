@@ -78,6 +78,7 @@ class Refiner : public Builder<K> {
     base_ = static_cast<uint32_t>(pts_.size());
     vseg_.assign(pts_.size(), kNone);
     protect();
+    bend_through_ulp_apexes();
     find_apexes();
     refine();
     count_ulp_apexes();
@@ -129,6 +130,92 @@ class Refiner : public Builder<K> {
     }
   }
 
+  // Before refinement: a vertex within the scale of rounding of a subsegment's line, inside its
+  // diametral circle (a segment ending an ulp from another, or from the hull), on a kept side.
+  // The sliver between them cannot be refined (every split would follow the vertex down to an
+  // ulp), so the subsegment is bent through the vertex: the two edges of the sliver that meet
+  // there become its pieces. With kept triangles on both sides the old edge is flipped away;
+  // on the hull (a ghost beyond) the sliver leaves the domain, a pocket within T of the hull.
+  // What is left at the vertex is the input's own angle, between its segments and the chain,
+  // which the corner and rung rules see (find_apexes runs after this). The chain stays within
+  // the checkers' tolerance T of its segment (at_rounding_scale is T's 2^-40), and the vertex is
+  // on another segment, as the constraints checker requires of an input vertex off a chain's
+  // segment. No vertex is made, and each (side, vertex) pair bends at most once, so this ends.
+  void bend_through_ulp_apexes() {
+    std::vector<std::pair<uint32_t, uint32_t>> todo;
+    for (uint32_t t = 0; t < tris_.size(); ++t) {
+      if (!kept(t)) continue;
+      for (int i = 0; i < 3; ++i)
+        if (tris_[t].is_fixed(i)) todo.push_back({tris_[t].v[next3(i)], tris_[t].v[prev3(i)]});
+    }
+    std::unordered_set<uint64_t> bent;  // (owner, vertex)
+    while (!todo.empty()) {
+      const auto [a, b] = todo.back();
+      todo.pop_back();
+      const auto [t, i] = this->find_edge(a, b);
+      if (t == kNone || !tris_[t].is_fixed(i)) continue;
+      const uint32_t u = tris_[t].n[i];
+      const uint32_t owner = owner_of(a, b);
+      if (owner == kNone) continue;
+      for (const auto& [x, k, y] : {std::tuple{t, i, u}, std::tuple{u, tris_[u].link(t), t}}) {
+        const bool flat = kept(y), outer = tris_[y].ghost();
+        if (!kept(x) || !(flat || outer)) continue;
+        const uint32_t w = tris_[x].v[k];
+        if (!encroaches(pts_[w], pts_[a], pts_[b]) ||
+            !at_rounding_scale(pts_[w], pts_[a], pts_[b]) || !on_another_segment(w, owner))
+          continue;
+        // Off the hull the sliver goes, and with it its corners at a and b: each must keep
+        // another kept triangle (two ulp-close vertices on the hull would otherwise leave one
+        // in none).
+        if (outer && !(kept_beside(a, x) && kept_beside(b, x))) continue;
+        if (!bent.insert(uint64_t{owner} << 32 | w).second) continue;
+        this->set_fixed(t, i, false);
+        owner_.erase(edge_key(a, b));
+        for (uint32_t e : {a, b}) {
+          const auto [z, j] = this->find_edge(e, w);
+          if (z == kNone) fail("a sliver's edge is no edge (bending a subsegment)");
+          this->set_fixed(z, j, true);
+          owner_.try_emplace(edge_key(e, w), owner);
+          todo.push_back({e, w});
+        }
+        if (flat) {
+          stack_.clear();
+          stack_.push_back({t, i});
+          this->legalize_all();
+        } else {
+          eaten_[x] = 1;
+        }
+        ++rstats_.bent;
+        break;
+      }
+    }
+  }
+
+  // Whether a kept triangle other than x has vertex v.
+  bool kept_beside(uint32_t v, uint32_t x) {
+    bool found = false;
+    this->rotate(v, [&](uint32_t t) { return found = t != x && kept(t); });
+    return found;
+  }
+
+  // Whether a fixed edge of another input segment ends at v: v is on that segment (an end of
+  // it, or a crossing), which is what lets a chain pass v off its own segment (the constraints
+  // checker's rule: a lone input vertex an ulp from a segment is no reason to bend it).
+  bool on_another_segment(uint32_t v, uint32_t owner) {
+    bool found = false;
+    this->rotate(v, [&](uint32_t t) {
+      const Tri& T = tris_[t];
+      const int k = T.index(v);
+      for (int e : {next3(k), prev3(k)}) {
+        if (!T.is_fixed(e)) continue;
+        const uint32_t o = owner_of(T.v[next3(e)], T.v[prev3(e)]);
+        if (o != owner && o < kHullSide) found = true;
+      }
+      return found;
+    });
+    return found;
+  }
+
   // The (subsegment, apex) pairs that encroached() passed over and that are still there: the
   // triangles between are left as they are, and the count says so (refine.h).
   void count_ulp_apexes() {
@@ -153,6 +240,8 @@ class Refiner : public Builder<K> {
       if (t == kNone) fail("a protected hull edge is no edge");
       this->set_fixed(t, i, false);
       owner_.erase(key);
+      // A piece between a sliver bent off the hull and the outside borders the domain no more.
+      if (!kept(t) && !kept(tris_[t].n[i])) continue;
       hull_pieces_.push_back({static_cast<uint32_t>(key >> 32), static_cast<uint32_t>(key & 0xffffffffu)});
     }
   }
@@ -177,6 +266,11 @@ class Refiner : public Builder<K> {
       say(std::to_string(s.unplaceable) +
           " bad triangles left: their new point fell outside the domain, on a vertex, or could "
           "not be placed");
+    if (s.bent)
+      say(std::to_string(s.bent) +
+          " subsegments bent through a vertex within 2^-40 of their coordinates from their line "
+          "(a segment ending an ulp from another; the chain stays within the checkers' "
+          "tolerance)");
     if (s.ulp_apexes)
       say(std::to_string(s.ulp_apexes) +
           " subsegments left encroached by a vertex within 2^-40 of their coordinates from their "

@@ -16,6 +16,7 @@
 
 #include "fuzz/generators.h"
 #include "impl/cdt/refine.h"
+#include "predicates/kernel.h"
 #include "properties/check.h"
 #include "registry/registry.h"
 
@@ -195,6 +196,30 @@ TEST_CASE("refine: bounds out of range are input errors", "[refine]") {
   options.min_angle_deg = 20;
   options.max_area = -1;
   CHECK_THROWS(impl::refine(square_with_hole(), options));
+}
+
+TEST_CASE("refine: a segment ending an ulp from another bends it, and the bound holds",
+          "[refine]") {
+  // Segment 5-6 ends an ulp above segment 4-7 (exactly on it would be (5, 1.5)), meeting it at
+  // 73 and 107 degrees. Refinement cannot remove the sliver between the end and the segment
+  // (splits would follow it down to an ulp); bent through the end, segment 4-7 has no sliver,
+  // and nothing below 60 degrees is left, so the bound must hold everywhere, with no give-up.
+  // Before the bend this left 1e-14 degree slivers (pslg-near-crossing with --convex-hull).
+  const Input in{{{-1, -1}, {11, -1}, {11, 9}, {-1, 9}, {0, 0},
+                  {5, std::nextafter(1.5, 2.0)}, {5, 8}, {10, 3}},
+                 {{4, 7}, {5, 6}},
+                 {}};
+  REQUIRE(predicates::Exact::orient2d(in.points[4], in.points[7], in.points[5]) > 0);
+  for (double angle : {20.0, 30.0}) {
+    const Refined r = refine(in, angle, 0, true);
+    const properties::Report report = certify(in, r.mesh, angle, 0, true);
+    INFO("--min-angle " << angle << ": " << summary(report));
+    CHECK(report.ok());
+    CHECK(r.stats.bent == 1);
+    CHECK(r.stats.ulp_apexes + r.stats.unplaceable + r.stats.unsplittable + r.stats.corners +
+              r.stats.rungs ==
+          0);
+  }
 }
 
 TEST_CASE("refine: a vertex an ulp from a segment is left, and counted", "[refine]") {
