@@ -96,11 +96,19 @@ class Refiner : public Builder<K> {
   }
 
  private:
+  // The order bad triangles are fixed in: those with a bad angle first, shortest edge first
+  // (the smallest features first: their points settle the grading around them before larger
+  // triangles nearby are split, which then need fewer points; on the 10^4-vertex star of
+  // bench_refine this took 30° from 30,205 Steiner points to 21,555 and 33° from 90,946 to
+  // 32,047, where smallest angle first had been the order), then area-only ones, largest first.
   struct Bad {
-    double key;  // smaller first: the smallest angle, or (area-only) beyond every angle
+    bool area_only;
+    double key;  // angle: log2 of the shortest edge; area only: max_area / area
     uint32_t t;
     std::array<uint32_t, 3> v;
-    bool operator<(const Bad& o) const { return key > o.key; }  // a min-heap by key
+    bool operator<(const Bad& o) const {  // a min-heap by (area_only, key)
+      return area_only != o.area_only ? area_only : key > o.key;
+    }
   };
 
   struct Shape {
@@ -108,6 +116,7 @@ class Refiner : public Builder<K> {
     int smallest = 0;  // the corner of the smallest angle
     double angle = 0;  // radians
     double area = 0;
+    double shortest = 0;  // log2 of the length of the shortest edge (opposite `smallest`)
   };
 
   bool kept(uint32_t t) const { return !tris_[t].ghost() && !eaten_[t]; }
@@ -308,6 +317,7 @@ class Refiner : public Builder<K> {
     }
     const double cross = d[2][0] * (-d[1][1]) - d[2][1] * (-d[1][0]);
     s.area = std::ldexp(std::abs(cross) / 2, 2 * e);
+    s.shortest = e + std::log2(std::hypot(d[s.smallest][0], d[s.smallest][1]));
     s.angle_bad = bound_rad_ > 0 && s.angle < bound_rad_ + 1e-9;
     s.area_bad = options_.max_area > 0 && s.area > options_.max_area * (1 - 1e-12);
     return s;
@@ -317,8 +327,12 @@ class Refiner : public Builder<K> {
     if (!kept(t)) return;
     const Shape s = shape(t);
     if (!s.angle_bad && !s.area_bad) return;
-    const double key = s.angle_bad ? s.angle : 4 + options_.max_area / s.area;
-    bad_.push({key, t, tris_[t].v});
+    bad_.push(bad_entry(t, s));
+  }
+
+  Bad bad_entry(uint32_t t, const Shape& s) const {
+    return s.angle_bad ? Bad{false, s.shortest, t, tris_[t].v}
+                       : Bad{true, options_.max_area / s.area, t, tris_[t].v};
   }
 
   // Strictly inside the diametral circle of (a, b): the angle a w b is obtuse.
@@ -687,7 +701,7 @@ class Refiner : public Builder<K> {
     if (!hit.empty()) {
       bool split = false;
       for (const auto& [a, b] : hit) split = split_segment(a, b) || split;
-      if (split && tris_[t].v == T.v) bad_.push({s.angle_bad ? s.angle : 4, t, T.v});
+      if (split && tris_[t].v == T.v) bad_.push(bad_entry(t, s));
       if (!split && !rstats_.stopped) ++rstats_.unplaceable;
       return;
     }
