@@ -654,6 +654,33 @@ class Refiner : public Builder<K> {
     return found;
   }
 
+  // The first fixed edge that the segment from t's centroid to c crosses (a straight walk
+  // through the triangles it passes), or {kNone, kNone} when c is reached without one. Signs
+  // are the kernel's; the centroid is rounded, which only moves the start inside t.
+  std::pair<uint32_t, uint32_t> blocking_subsegment(uint32_t t, const Point& c) {
+    const Tri& T0 = tris_[t];
+    const Point &a = pts_[T0.v[0]], &b = pts_[T0.v[1]], &d = pts_[T0.v[2]];
+    const Point g{a.x / 3 + b.x / 3 + d.x / 3, a.y / 3 + b.y / 3 + d.y / 3};
+    uint32_t x = t, from = kNone;
+    const uint64_t limit = this->budget();
+    for (uint64_t step = 0; step < limit; ++step) {
+      const Tri& X = tris_[x];
+      int exit = -1;
+      for (int i = 0; i < 3 && exit < 0; ++i) {
+        if (X.n[i] == from) continue;
+        const Point &p = pts_[X.v[next3(i)]], &q = pts_[X.v[prev3(i)]];
+        if (K::orient2d(p, q, c) >= 0) continue;  // c is not beyond this edge
+        if (K::orient2d(g, c, p) * K::orient2d(g, c, q) <= 0) exit = i;
+      }
+      if (exit < 0) return {kNone, kNone};  // c is in x (or on its boundary)
+      if (X.is_fixed(exit)) return {X.v[next3(exit)], X.v[prev3(exit)]};
+      from = x;
+      x = X.n[exit];
+      if (tris_[x].ghost()) return {kNone, kNone};
+    }
+    return {kNone, kNone};
+  }
+
   void fix_triangle(uint32_t t) {
     const Shape s = shape(t);
     if (!s.angle_bad && !s.area_bad) return;
@@ -697,6 +724,14 @@ class Refiner : public Builder<K> {
     if (at.kind == Location::edge && hit.empty() && kept(tris_[x].n[at.i])) {
       const auto more = encroached_by(c, tris_[x].n[at.i]);
       hit.insert(hit.end(), more.begin(), more.end());
+    }
+    // A point hidden from t behind a subsegment would leave t in place (no flip crosses a
+    // constraint) and t would be dropped unfixed: the subsegment is split instead (Ruppert's
+    // rule for a circumcentre behind a segment; an off-centre can be hidden too). Found by
+    // fuzz_refine (fuzz-hidden-offcentre-e71c8954.poly).
+    if (hit.empty()) {
+      const auto blocked = blocking_subsegment(t, c);
+      if (blocked.first != kNone) hit.push_back(blocked);
     }
     if (!hit.empty()) {
       bool split = false;

@@ -222,6 +222,27 @@ TEST_CASE("refine: a segment ending an ulp from another bends it, and the bound 
   }
 }
 
+TEST_CASE("refine: a point hidden behind a subsegment splits it instead", "[refine]") {
+  // corpus/fuzz_refine/fuzz-hidden-offcentre-e71c8954.poly: the off-centre of the 5.1 degree
+  // triangle (0, 1, 4) lies behind subsegment 0-4 without encroaching it. Inserted there, it
+  // left the triangle in place (no flip crosses a constraint) and the triangle was dropped
+  // unfixed, with no give-up reported. Coordinates near 1e261, where squares overflow.
+  const Input in{{{4.4226219096013167e+260, 9.588406154165715e+260},
+                  {4.669572521688305e+260, 1.147677814227279e+261},
+                  {8.198998023350281e+260, 4.6710715556925093e+260},
+                  {9.840252457851037e+260, 9.840252457850897e+260},
+                  {6.150157786156811e+259, 2.0295520694317474e+261},
+                  {4.6148425334512256e+260, 7.292903556890749e-304},
+                  {7.298242337388673e-304, 2.0537715269193115e-289},
+                  {-9.840252457851037e+260, 9.840252457850897e+260}},
+                 {{4, 0}, {5, 6}, {0, 2}, {3, 3}, {3, 1}, {4, 0}, {6, 0}, {0, 0}, {0, 0}},
+                 {{0, 0}}};
+  const Refined r = refine(in, 20, 0, true);
+  const properties::Report report = certify(in, r.mesh, 20, 0, true);
+  INFO(summary(report));
+  CHECK(report.ok());  // before: min-angle, the 5.1 degree triangle, with no give-up reported
+}
+
 TEST_CASE("refine: a vertex an ulp from a segment is left, and counted", "[refine]") {
   // Input vertex 4 = (66, 2) is the midpoint of segment 11-13 of the fuzz_refine finding
   // ulp-cascade-256b, up to rounding: the segment passes about 1e-15 from it. Splits cannot
