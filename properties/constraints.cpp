@@ -460,7 +460,7 @@ void note_tolerance(Context& ctx, const ConstraintChains& chains) {
 // on no chain. Such an edge is a constraint edge like a chain's (exempt from the Delaunay test,
 // a boundary `domain` accepts). Adds them to chains.edges (sorted on entry); returns how many.
 std::size_t add_listed_edges(const Context& ctx, ConstraintChains& chains) {
-  const std::size_t V = ctx.mesh.vertices.size(), n = ctx.input.points.size();
+  const std::size_t V = ctx.mesh.vertices.size();
   const Topology& topo = *ctx.topology;
   std::optional<SegmentIndex> index;
   std::vector<uint64_t> added;
@@ -473,11 +473,9 @@ std::size_t add_listed_edges(const Context& ctx, ConstraintChains& chains) {
     if (std::binary_search(chains.edges.begin(), chains.edges.end(), key)) continue;
     if (!index) index.emplace(ctx.input, ctx.points.rep);
     const Point &pu = ctx.at(u), &pv = ctx.at(v);
-    for (uint32_t s : index->near(pu)) {
+    for (uint32_t s : index->within(pu)) {
       const auto [i, j] = ctx.input.segments[s];
-      if (i >= n || j >= n) continue;
-      const Point &a = ctx.input.points[i], &b = ctx.input.points[j];
-      if (oracle::within_tolerance(a, b, pu) && oracle::within_tolerance(a, b, pv)) {
+      if (oracle::within_tolerance(ctx.input.points[i], ctx.input.points[j], pv)) {
         added.push_back(key);
         break;
       }

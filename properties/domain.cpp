@@ -375,12 +375,8 @@ void check_holes(Context& ctx, const std::vector<int>& orientation, const Fringe
 // along a segment is a chain of points rounded within T of it, so such a seed lies on neither
 // side of it at the scale the checks resolve, as a seed exactly on the boundary.
 // (The index leaves out segments with an index out of range.)
-bool near_a_segment(const Context& ctx, const SegmentIndex& index, const Point& s) {
-  for (uint32_t k : index.near(s)) {
-    const auto [i, j] = ctx.input.segments[k];
-    if (oracle::within_tolerance(ctx.input.points[i], ctx.input.points[j], s)) return true;
-  }
-  return false;
+bool near_a_segment(const SegmentIndex& index, const Point& s) {
+  return !index.within(s).empty();
 }
 
 bool on_any_cycle(const Context& ctx, const Point& s) {
@@ -423,7 +419,7 @@ void check_domain(Context& ctx, Violations& out) {
         outside_hull(ctx.mesh.vertices, ctx.hull(), seed))
       continue;
     if (!segments) segments.emplace(ctx.input, ctx.points.rep);
-    if (near_a_segment(ctx, *segments, seed)) {
+    if (near_a_segment(*segments, seed)) {
       fringe.push_back(seed);
       continue;
     }

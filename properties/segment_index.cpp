@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "oracle/exact_extra.h"
+
 namespace circumspect::properties::detail {
 
 double tolerance_reach(double m) { return std::ldexp(m, -38) + 0x1p-1058; }
@@ -18,7 +20,7 @@ constexpr uint32_t kLeafSize = 4;
 
 }  // namespace
 
-SegmentIndex::SegmentIndex(const Input& input, const FlatVector<uint32_t>& rep) {
+SegmentIndex::SegmentIndex(const Input& input, const FlatVector<uint32_t>& rep) : input_(&input) {
   const std::size_t n = input.points.size();
   boxes_.resize(input.segments.size());
   for (uint32_t s = 0; s < input.segments.size(); ++s) {
@@ -87,6 +89,15 @@ std::vector<uint32_t> SegmentIndex::near(const Point& p) const {
     }
   }
   std::sort(found.begin(), found.end());
+  return found;
+}
+
+std::vector<uint32_t> SegmentIndex::within(const Point& p) const {
+  std::vector<uint32_t> found = near(p);
+  std::erase_if(found, [&](uint32_t s) {
+    const auto [i, j] = input_->segments[s];
+    return !oracle::within_tolerance(input_->points[i], input_->points[j], p);
+  });
   return found;
 }
 

@@ -36,6 +36,9 @@ class SegmentIndex {
   // within tolerance of p.
   std::vector<uint32_t> near(const Point& p) const;
 
+  // The segments within tolerance of p (oracle::within_tolerance, exact), in increasing order.
+  std::vector<uint32_t> within(const Point& p) const;
+
  private:
   struct Box {
     Point lo, hi;
@@ -48,6 +51,7 @@ class SegmentIndex {
   };
   uint32_t build(uint32_t begin, uint32_t end);
 
+  const Input* input_;           // the index is used while its input lives (a check's Context)
   std::vector<uint32_t> items_;  // segment indices, in tree order
   std::vector<Box> boxes_;       // per segment (widened), empty boxes for those left out
   std::vector<Node> nodes_;

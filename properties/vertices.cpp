@@ -71,10 +71,9 @@ void check_input_points(const Context& ctx, Violations& out) {
 bool at_crossing(const Context& ctx, const SegmentIndex& index, const Point& p) {
   const auto& pts = ctx.input.points;
   const Segment* first = nullptr;
-  for (uint32_t s : index.near(p)) {
+  for (uint32_t s : index.within(p)) {
     const Segment& seg = ctx.input.segments[s];
     const Point &a = pts[seg[0]], &b = pts[seg[1]];
-    if (!oracle::within_tolerance(a, b, p)) continue;
     if (!first) {
       first = &seg;
       continue;
