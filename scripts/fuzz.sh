@@ -37,9 +37,13 @@ for target in "${targets[@]}"; do
   fi
   # libFuzzer's -timeout is for hangs. fuzz_refine refines up to 2·10^4 Steiner points and
   # certifies the mesh exactly, which under ASan takes up to about 9 s on a quiet machine (0.6 s
-  # optimised, no sanitizer); 10 s stopped a run on such a unit while builds ran beside it.
+  # optimised, no sanitizer); 10 s stopped a run on such a unit while builds ran beside it. A
+  # few units take far longer in the check: properties' MeshGrid registers each triangle in
+  # every cell of its bounding box, so meshes with many long triangles fill it quadratically
+  # (a unit of 2026-12-21: 45 s under ASan beside a CI run, 2.5 s optimised; the slowest of a
+  # 10-minute run took 28 s). 60 s keeps such a unit from passing for a hang.
   timeout=10
-  [ "$target" = fuzz_refine ] && timeout=30
+  [ "$target" = fuzz_refine ] && timeout=60
   scratch=$(mktemp -d)
   echo "-- $target: ${seconds}s"
   if ! "$binary" -max_total_time="$seconds" -print_final_stats=1 -timeout="$timeout" -rss_limit_mb=4096 \
