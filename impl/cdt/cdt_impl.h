@@ -743,7 +743,7 @@ class Builder {
     // crossed the other, so has this pair, there (three segments at one crossing, two of them
     // collinear: rounded from different pieces the two crossings fell 5 ulps apart, and the
     // refiner's shells around both cascaded into hundreds of vertices within 1e-9:
-    // corpus/fuzz_refine/segment-end-carved-5664635f8b17.poly).
+    // corpus/fuzz_refine/fuzz-collinear-crossing-5664635f8b17.poly).
     const uint32_t same_line = again ? kNone : crossed_on_the_same_line(piece.owner, other, crossed);
     const bool induced = again || same_line != kNone || !originals_cross(piece.owner, other);
     if (snap == kNone && induced) {

@@ -99,8 +99,8 @@ class Refiner : public Builder<K> {
   // The order bad triangles are fixed in: those with a bad angle first, shortest edge first
   // (the smallest features first: their points settle the grading around them before larger
   // triangles nearby are split, which then need fewer points; on the 10^4-vertex star of
-  // bench_refine this took 30° from 30,205 Steiner points to 21,555 and 33° from 90,946 to
-  // 32,047, where smallest angle first had been the order), then area-only ones, largest first.
+  // bench_refine this took 30° from 30,205 Steiner points to 21,563 and 33° from 90,946 to
+  // 31,993, where smallest angle first had been the order), then area-only ones, largest first.
   struct Bad {
     bool area_only;
     double key;  // angle: log2 of the shortest edge; area only: max_area / area
@@ -518,11 +518,11 @@ class Refiner : public Builder<K> {
 
   // Lawson (legalize_all) from the spokes of a split point v, after legalize_around has made the
   // edges opposite v legal. legalize_around tests only those, which suffices for a point inside
-  // the triangles it splits; a split point
-  // rounded off its edge beside a nearly flat triangle may lie outside that triangle's
-  // circumcircle (whose arc beyond the edge is closer than an ulp), and a spoke to it is then
-  // not locally Delaunay (the fuzz_refine finding overlap-not-cdt-c6b9, near two segments that
-  // overlap within ulps). Restores (R2); the flipped triangles are re-examined for (R3).
+  // the triangles it splits; a split point rounded off its edge beside a nearly flat triangle
+  // may lie outside that triangle's circumcircle (whose arc beyond the edge is closer than an
+  // ulp), and a spoke to it is then not locally Delaunay (the fuzz_refine finding
+  // overlap-not-cdt-c6b9, near two segments that overlap within ulps). Restores (R2); the
+  // flipped triangles are re-examined for (R3).
   void legalize_star(uint32_t v) {
     stack_.clear();
     // Each spoke once: in the counter-clockwise triangle t with v = t.v[k], the edge opposite
