@@ -48,6 +48,7 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -81,13 +82,6 @@ struct Tri {
 
 inline uint64_t edge_key(uint32_t a, uint32_t b) {
   return a < b ? (uint64_t{a} << 32 | b) : (uint64_t{b} << 32 | a);
-}
-
-// Monotone and gapless map of the finite doubles onto unsigned integers, -0 and +0 together:
-// consecutive doubles map to consecutive integers (ulps_apart counts with it).
-inline uint64_t order_bits(double x) {
-  const uint64_t b = std::bit_cast<uint64_t>(x);
-  return (b >> 63) ? ~b + 1 : (b | (uint64_t{1} << 63));
 }
 
 // Where a located point lies.
@@ -696,16 +690,32 @@ class Builder {
     legalize_all();
   }
 
-  // Representable doubles from x to y (order_bits is monotone and gapless on finite doubles).
-  static uint64_t ulps_apart(double x, double y) {
-    const uint64_t a = order_bits(x), b = order_bits(y);
-    return a > b ? a - b : b - a;
+  // How far q is from p in steps of `unit`: the Chebyshev distance, rounded up (saturated when
+  // it does not fit, or is not finite).
+  static uint64_t steps_apart(const Point& p, const Point& q, double unit) {
+    const double d = std::max(std::abs(p.x - q.x), std::abs(p.y - q.y));
+    const double steps = std::ceil(d / unit);
+    return steps < 0x1p63 ? static_cast<uint64_t>(steps) : std::numeric_limits<uint64_t>::max();
+  }
+
+  // One ulp of the largest |coordinate| of the points: the coarsest spacing of doubles among
+  // them, the precision the input has at this scale (the smallest subnormal at least).
+  static double rounding_unit(std::initializer_list<const Point*> points) {
+    double big = 0;
+    for (const Point* q : points) big = std::max({big, std::abs(q->x), std::abs(q->y)});
+    const double below = std::nextafter(big, 0.0);
+    return big > 0 ? std::max(big - below, std::numeric_limits<double>::denorm_min())
+                   : std::numeric_limits<double>::denorm_min();
   }
 
   // The piece crosses the fixed edge (c, d): both are split at the rounded intersection, or at
-  // an end of either when the rounded point is within kSnapUlps of it in both coordinates (a
-  // crossing that close to an end is that end moved by rounding; a new vertex there would only
-  // make slivers). Snapping to c or d bends the piece through it; to a or b, the edge.
+  // an end of either when the rounded point is within kSnapUlps ulps of it in both coordinates,
+  // an ulp being that of the larger |coordinate| of the two points (a crossing that close to an
+  // end is that end moved by rounding; a new vertex there would only make slivers that no
+  // refinement in doubles can mend. Counted in each coordinate's own ulps, a slanted segment
+  // ending 2 ulps past another near (1.19, 11.2) crossed it 6 ulps of x from its end, and
+  // refine left 1e-5 degree triangles at that 10-ulp edge: pslg-near-crossing, --convex-hull).
+  // Snapping to c or d bends the piece through it; to a or b, the edge.
   // A Steiner point is made only at the first crossing of two input segments that cross (every
   // later one is induced, below): at most one per pair of input segments, whatever the rounding.
   static constexpr uint64_t kSnapUlps = 4;
@@ -725,7 +735,7 @@ class Builder {
     uint32_t snap = kNone;
     uint64_t nearest = kSnapUlps + 1;
     for (uint32_t v : {piece.a, piece.b, c, d}) {
-      const uint64_t apart = std::max(ulps_apart(x.x, pts_[v].x), ulps_apart(x.y, pts_[v].y));
+      const uint64_t apart = steps_apart(x, pts_[v], rounding_unit({&x, &pts_[v]}));
       if (apart < nearest) nearest = apart, snap = v;
     }
     // An induced crossing (the input segments do not cross, or their crossing is made already;
@@ -774,7 +784,7 @@ class Builder {
         const double off = v == c || v == d ? off_line(v, pa, pb) : off_line(v, pc, pd);
         if (snap == kNone || off < best) best = off, snap = v;
       }
-      nearest = std::max(ulps_apart(x.x, pts_[snap].x), ulps_apart(x.y, pts_[snap].y));
+      nearest = steps_apart(x, pts_[snap], rounding_unit({&x, &pts_[snap]}));
     }
     if (!induced) crossed.add(piece.owner, other);
     if (snap != kNone) {

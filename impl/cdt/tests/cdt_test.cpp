@@ -222,6 +222,37 @@ TEST_CASE("cdt: crossing segments meet at the rounded intersection", "[impl][cdt
     CHECK(sm.vertices[6] == Point{0, 0});
     CHECK(sm.segments.size() == 6);  // each of the three split at the centre
   }
+
+  SECTION("a crossing an ulp of the larger coordinate from an end snaps to it") {
+    // From pslg-near-crossing (100 points, seed 2): the second segment ends 2 ulps past the
+    // first, which it crosses 10^-15 from that end: 1 ulp of y ≈ 11.2, but 6 ulps of x ≈ 1.19.
+    // Counted in each coordinate's own ulps it was a Steiner point beside the end, and refine
+    // left 10^-5 degree triangles on that edge.
+    Input near{{{0.856482554761356, 10.883774413528139},
+                {2.5572948781417555, 12.57062378979775},
+                {0.9750805863923253, 11.423125478470013},
+                {1.1859367584260267, 11.210523938047459}},
+               {{0, 1}, {2, 3}},
+               {}};
+    REQUIRE(segments_cross(near.points[0], near.points[1], near.points[2], near.points[3]));
+    for (Kernel k : {Kernel::robust, Kernel::exact}) {
+      std::vector<std::string> said;
+      Options no = hull_kept();
+      no.kernel = k;
+      no.warn = [&](const std::string& w) { said.push_back(w); };
+      impl::CdtStats st;
+      const Mesh nm = impl::cdt(near, no, &st);
+      CHECK(st.steiner == 0);
+      CHECK(st.snapped == 1);
+      CHECK(nm.vertices.size() == 4);
+      REQUIRE(said.size() == 1);
+      CHECK_THAT(said[0], Catch::Contains("cross within 1 ulps of vertex 3"));
+      // The first segment bends through the end: its pieces and the second segment are listed.
+      EdgeSet pieces;
+      for (const auto& e : nm.segments) pieces.insert(undirected(e[0], e[1]));
+      CHECK(pieces == EdgeSet{{0, 3}, {1, 3}, {2, 3}});
+    }
+  }
 }
 
 TEST_CASE("cdt: two segments cross once, and a later crossing of their bent pieces snaps",
