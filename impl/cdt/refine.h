@@ -68,6 +68,7 @@ struct RefineStats {
   uint64_t unsplittable = 0;    // encroached subsegments left (too short, or no valid split point)
   uint64_t ulp_apexes = 0;      // subsegments left encroached by a vertex at the scale of rounding
   uint64_t bent = 0;            // subsegments bent through such a vertex before refining
+  uint64_t inward = 0;          // boundary subsegments split a few ulps inside the domain
   bool stopped = false;         // options.max_steiner reached
   double seconds = 0;           // refinement alone
 };

@@ -284,6 +284,11 @@ class Refiner : public Builder<K> {
       say(std::to_string(s.ulp_apexes) +
           " subsegments left encroached by a vertex within 2^-40 of their coordinates from their "
           "line (at the scale of rounding: splits would follow it down to an ulp)");
+    if (s.inward)
+      say(std::to_string(s.inward) +
+          " subsegments on the domain's boundary split a few ulps inside it (no rounded point "
+          "on their line keeps the sliver beyond them counter-clockwise); the new sliver left "
+          "the domain, within the checkers' tolerance of the boundary");
     if (s.unsplittable)
       say(std::to_string(s.unsplittable) +
           " encroached subsegments left: at the scale of rounding (below 2^-44 of their "
@@ -498,6 +503,14 @@ class Refiner : public Builder<K> {
           break;
         }
     if (!chosen) {
+      uint32_t x = t;
+      int k = i;
+      if (!kept(x)) {
+        const uint32_t y = tris_[x].n[k];
+        k = tris_[y].link(x);
+        x = y;
+      }
+      if (kept(x) && !kept(tris_[x].n[k]) && split_inward(x, k, candidates)) return true;
       ++rstats_.unsplittable;
       return false;
     }
@@ -512,6 +525,80 @@ class Refiner : public Builder<K> {
     legalize_star(id);
     last_ = vtri_[id];
     ++rstats_.splits;
+    after_insert(id);
+    return true;
+  }
+
+  // Whether a vertex joined to v lies within 2^-40 of their coordinates of it (Chebyshev).
+  bool ulp_neighbour(uint32_t v) {
+    const Point& p = pts_[v];
+    bool found = false;
+    this->rotate(v, [&](uint32_t t) {
+      const Tri& X = tris_[t];
+      for (uint32_t w : X.v) {
+        if (w == v || w == kGhost) continue;
+        const Point& q = pts_[w];
+        const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
+        if (std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) <= std::ldexp(m, -40)) found = true;
+      }
+      return found;
+    });
+    return found;
+  }
+
+  // A subsegment on the domain's boundary (not kept beyond: the hull, a hole, the outside)
+  // whose every rounded split point would turn the triangle beyond over: that triangle is a
+  // sliver a few ulps thin (the hull bent through a segment end an ulp inside it, bend above).
+  // The subsegment is bent instead through a candidate strictly inside the kept triangle t
+  // beside it, and the new sliver between them leaves the domain: a pocket a few ulps deep
+  // beside the boundary, within the checkers' tolerance of it, like the one beyond (on
+  // pslg-near-crossing with --convex-hull a 9.1 degree triangle on such a piece was left
+  // unfixed). False when no candidate lies strictly inside t. t is kept, the triangle beyond
+  // edge i is not.
+  bool split_inward(uint32_t t, int i, const std::vector<Point>& candidates) {
+    const Tri T = tris_[t];
+    const uint32_t a = T.v[i], b = T.v[next3(i)], c = T.v[prev3(i)];
+    // Not beside a cluster of vertices an ulp apart (ends of nearly parallel segments): the
+    // splits would follow shells down into it (a 10-point bundle grew from 17 vertices to 348).
+    if (ulp_neighbour(b) || ulp_neighbour(c)) return false;
+    const Point* chosen = nullptr;
+    for (const Point& q : candidates)
+      if (K::orient2d(pts_[b], pts_[c], q) > 0 && K::orient2d(pts_[a], pts_[b], q) > 0 &&
+          K::orient2d(pts_[c], pts_[a], q) > 0) {
+        chosen = &q;
+        break;
+      }
+    if (!chosen) return false;
+    const uint32_t owner = owner_of(b, c);
+    const uint32_t id = add_vertex(*chosen, owner);
+    const std::size_t before = tris_.size();
+    stack_.clear();
+    this->split_triangle(t, id);
+    inherit(before, {t, t});
+    // The pieces are fixed before any flip, and (b, c) stays fixed until the sliver is eaten:
+    // no flip may cross the new boundary or leave the sliver.
+    for (uint32_t e : {b, c}) {
+      const auto [z, j] = this->find_edge(e, id);
+      if (z == kNone) fail("an inward split point's spoke is no edge");
+      this->set_fixed(z, j, true);
+      owner_.try_emplace(edge_key(e, id), owner);
+    }
+    this->legalize_around(id, rstats_.cdt.segment_flips);
+    legalize_star(id);
+    auto [z, j] = this->find_edge(b, c);
+    if (z == kNone) fail("a subsegment split inward is no edge");
+    if (tris_[z].v[j] != id) {
+      const uint32_t y = tris_[z].n[j];
+      j = tris_[y].link(z);
+      z = y;
+    }
+    if (tris_[z].v[j] != id) fail("the sliver of an inward split is not beside its subsegment");
+    eaten_[z] = 1;
+    this->set_fixed(z, j, false);
+    owner_.erase(edge_key(b, c));
+    last_ = vtri_[id];
+    ++rstats_.splits;
+    ++rstats_.inward;
     after_insert(id);
     return true;
   }

@@ -2,8 +2,8 @@
 // uniform points, at 20 and 30 degrees, carved and keeping the hull, the exact checkers certify
 // the quality properties (valid, vertices, euler, constraints through the rounded split points,
 // domain, constrained-delaunay, min-angle with its excuse near input angles below 60 degrees),
-// except on near-crossings and nearly parallel bundles (features a few ulps wide), where a
-// bound may be missed only where refine reported giving up, and its budget is smaller;
+// except on nearly parallel bundles (segments a few ulps apart), where a bound may be missed
+// only where refine reported giving up, and its budget is smaller;
 // with an area bound too; the Steiner budget stops cleanly; and the bound is reached where no
 // input angle excuses anything.
 #include <catch2/catch.hpp>
@@ -109,12 +109,12 @@ TEST_CASE("refine: every PSLG family at 20 and 30 degrees is certified", "[refin
             const Input in = family.generate(n, seed);
             INFO(family.name << " n=" << n << " seed=" << seed << " --min-angle " << angle
                              << (keep ? " --convex-hull" : ""));
-            // Features a few ulps wide (a segment ending an ulp from another, bundles of
-            // segments ulps apart) cannot be refined in doubles: there refine leaves triangles
-            // below the bound, and says so, or cascades until its budget (a smaller one here),
-            // and must end with a valid constrained Delaunay mesh (README: what is guaranteed).
-            const bool ulp_features =
-                family.name == "pslg-near-crossing" || family.name == "pslg-nearly-parallel";
+            // Bundles of segments ulps apart are features doubles cannot refine: there refine
+            // leaves triangles below the bound, and says so, or cascades until its budget (a
+            // smaller one here), and must end with a valid constrained Delaunay mesh (README:
+            // what is guaranteed). Segments ending an ulp from another (pslg-near-crossing)
+            // are certified like every other family.
+            const bool ulp_features = family.name == "pslg-nearly-parallel";
             const Refined r = refine(in, angle, 0, keep, ulp_features ? 20'000 : 200'000);
             INFO("smallest angle " << smallest_angle(r.mesh) << ", Steiner points "
                                    << r.mesh.vertices.size() - in.points.size());
@@ -219,6 +219,33 @@ TEST_CASE("refine: a segment ending an ulp from another bends it, and the bound 
     CHECK(r.stats.ulp_apexes + r.stats.unplaceable + r.stats.unsplittable + r.stats.corners +
               r.stats.rungs ==
           0);
+  }
+}
+
+TEST_CASE("refine: a boundary piece beside an ulp-thin sliver is split inside the domain",
+          "[refine]") {
+  // corpus/fuzz_refine/hull-sliver-inward.poly, from pslg-near-crossing (1000 points, seed 2):
+  // segment 3-2 ends an ulp inside segment 0-1, which is on the hull. The hull is bent through
+  // the end (the sliver beyond leaves the domain), and then no rounded split point of the
+  // piece 2-1 keeps that sliver counter-clockwise: the 9.1 degree triangle (3, 2, 1) on it was
+  // left. The piece is now split a few ulps inside instead, and the bound holds.
+  const Input in{{{50.70607337236116, 1.4442678039022627},
+                  {52.954247417676974, 2.829307828677311},
+                  {51.20563561293935, 1.7520347668332408},
+                  {51.032505609842474, 2.0330565224977173},
+                  {50.5, 4},
+                  {53, 4.5}},
+                 {{0, 1}, {3, 2}},
+                 {}};
+  REQUIRE(predicates::Exact::orient2d(in.points[0], in.points[1], in.points[2]) > 0);
+  for (double angle : {20.0, 30.0}) {
+    const Refined r = refine(in, angle, 0, true);
+    const properties::Report report = certify(in, r.mesh, angle, 0, true);
+    INFO("--min-angle " << angle << ": " << summary(report));
+    CHECK(report.ok());
+    CHECK(r.stats.bent >= 1);
+    CHECK(r.stats.inward >= 1);
+    CHECK(r.stats.unsplittable + r.stats.unplaceable + r.stats.ulp_apexes == 0);
   }
 }
 
