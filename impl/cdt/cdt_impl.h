@@ -84,6 +84,13 @@ inline uint64_t edge_key(uint32_t a, uint32_t b) {
   return a < b ? (uint64_t{a} << 32 | b) : (uint64_t{b} << 32 | a);
 }
 
+// Monotone and gapless map of the finite doubles onto unsigned integers, -0 and +0 together:
+// consecutive doubles map to consecutive integers (ulps_apart counts with it).
+inline uint64_t order_bits(double x) {
+  const uint64_t b = std::bit_cast<uint64_t>(x);
+  return (b >> 63) ? ~b + 1 : (b | (uint64_t{1} << 63));
+}
+
 // Where a located point lies.
 struct Location {
   enum Kind { inside, edge, vertex, outside } kind;
@@ -690,6 +697,12 @@ class Builder {
     legalize_all();
   }
 
+  // Representable doubles from x to y (order_bits is monotone and gapless on finite doubles).
+  static uint64_t ulps_apart(double x, double y) {
+    const uint64_t a = order_bits(x), b = order_bits(y);
+    return a > b ? a - b : b - a;
+  }
+
   // How far q is from p in steps of `unit`: the Chebyshev distance, rounded up (saturated when
   // it does not fit, or is not finite).
   static uint64_t steps_apart(const Point& p, const Point& q, double unit) {
@@ -715,10 +728,13 @@ class Builder {
   // refinement in doubles can mend. Counted in each coordinate's own ulps, a slanted segment
   // ending 2 ulps past another near (1.19, 11.2) crossed it 6 ulps of x from its end, and
   // refine left 1e-5 degree triangles at that 10-ulp edge: pslg-near-crossing, --convex-hull).
-  // Snapping to c or d bends the piece through it; to a or b, the edge.
+  // But neither coordinate may move by more than kOwnUlps of its own ulps: a coordinate far
+  // smaller than the other has features at its own finer scale, which the snap would erase
+  // (fuzz_cdt: a y of 1e105 moved by 1e139 beside an x of 4e155, and a chain broke). Snapping
+  // to c or d bends the piece through it; to a or b, the edge.
   // A Steiner point is made only at the first crossing of two input segments that cross (every
   // later one is induced, below): at most one per pair of input segments, whatever the rounding.
-  static constexpr uint64_t kSnapUlps = 4;
+  static constexpr uint64_t kSnapUlps = 4, kOwnUlps = 1024;
 
   void cross(const Piece& piece, uint32_t c, uint32_t d, CrossedPairs& crossed) {
     const auto it = owner_.find(edge_key(c, d));
@@ -735,7 +751,9 @@ class Builder {
     uint32_t snap = kNone;
     uint64_t nearest = kSnapUlps + 1;
     for (uint32_t v : {piece.a, piece.b, c, d}) {
-      const uint64_t apart = steps_apart(x, pts_[v], rounding_unit({&x, &pts_[v]}));
+      const Point& w = pts_[v];
+      if (ulps_apart(x.x, w.x) > kOwnUlps || ulps_apart(x.y, w.y) > kOwnUlps) continue;
+      const uint64_t apart = steps_apart(x, w, rounding_unit({&x, &w}));
       if (apart < nearest) nearest = apart, snap = v;
     }
     // An induced crossing (the input segments do not cross, or their crossing is made already;
