@@ -58,70 +58,108 @@ MeshGrid::MeshGrid(const FlatVector<Point>& points, const FlatVector<Triangle>& 
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   }
   lo_ = lo;
-  std::tie(columns_, rows_) = grid_shape(points.size(), hi.x - lo.x, hi.y - lo.y);
-  width_ = (hi.x - lo.x) / columns_;
-  height_ = (hi.y - lo.y) / rows_;
-  const std::size_t cells = std::size_t(columns_) * rows_;
+  Level& v = vertices_;
+  std::tie(v.columns, v.rows) = grid_shape(points.size(), hi.x - lo.x, hi.y - lo.y);
+  v.width = (hi.x - lo.x) / v.columns;
+  v.height = (hi.y - lo.y) / v.rows;
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   pairs.reserve(points.size());
-  for (uint32_t v = 0; v < points.size(); ++v)
-    pairs.push_back({row(points[v].y) * columns_ + column(points[v].x), v});
-  compress(pairs, cells, vertex_start_, vertex_items_);
-  pairs.clear();
+  for (uint32_t i = 0; i < points.size(); ++i)
+    pairs.push_back({v.row(points[i].y, lo_.y) * v.columns + v.column(points[i].x, lo_.x), i});
+  compress(pairs, std::size_t(v.columns) * v.rows, v.start, v.items);
+
+  // The levels: the vertices' grid, then cells of twice the size until one cell is left.
+  for (uint32_t k = 0;; ++k) {
+    Level level;
+    level.columns = k == 0 ? v.columns : (triangles_.back().columns + 1) / 2;
+    level.rows = k == 0 ? v.rows : (triangles_.back().rows + 1) / 2;
+    level.width = std::ldexp(v.width, int(k));
+    level.height = std::ldexp(v.height, int(k));
+    triangles_.push_back(std::move(level));
+    if (triangles_.back().columns == 1 && triangles_.back().rows == 1) break;
+  }
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> per_level(triangles_.size());
   for (uint32_t t = 0; t < triangles.size(); ++t) {
     const Point &a = points[triangles[t][0]], &b = points[triangles[t][1]],
                 &c = points[triangles[t][2]];
-    const uint32_t c0 = column(std::min({a.x, b.x, c.x})), c1 = column(std::max({a.x, b.x, c.x}));
-    const uint32_t r0 = row(std::min({a.y, b.y, c.y})), r1 = row(std::max({a.y, b.y, c.y}));
-    for (uint32_t r = r0; r <= r1; ++r)
-      for (uint32_t col = c0; col <= c1; ++col) pairs.push_back({r * columns_ + col, t});
+    const double x0 = std::min({a.x, b.x, c.x}), x1 = std::max({a.x, b.x, c.x});
+    const double y0 = std::min({a.y, b.y, c.y}), y1 = std::max({a.y, b.y, c.y});
+    // The finest level where the box meets at most 2 × 2 cells (the coarsest has one cell).
+    for (std::size_t k = 0; k < triangles_.size(); ++k) {
+      const Level& level = triangles_[k];
+      const uint32_t c0 = level.column(x0, lo_.x), c1 = level.column(x1, lo_.x);
+      const uint32_t r0 = level.row(y0, lo_.y), r1 = level.row(y1, lo_.y);
+      if (k + 1 < triangles_.size() && (c1 - c0 > 1 || r1 - r0 > 1)) continue;
+      for (uint32_t r = r0; r <= r1; ++r)
+        for (uint32_t col = c0; col <= c1; ++col)
+          per_level[k].push_back({r * level.columns + col, t});
+      break;
+    }
   }
-  compress(pairs, cells, triangle_start_, triangle_items_);
+  for (std::size_t k = 0; k < triangles_.size(); ++k) {
+    Level& level = triangles_[k];
+    compress(per_level[k], std::size_t(level.columns) * level.rows, level.start, level.items);
+  }
 }
 
-uint32_t MeshGrid::column(double x) const { return cell_of(x, lo_.x, width_, columns_); }
-uint32_t MeshGrid::row(double y) const { return cell_of(y, lo_.y, height_, rows_); }
+uint32_t MeshGrid::Level::column(double x, double lo) const {
+  return cell_of(x, lo, width, columns);
+}
+uint32_t MeshGrid::Level::row(double y, double lo) const { return cell_of(y, lo, height, rows); }
 
 // The segment in k sub-pieces of about one cell each (k bounded by the grid's perimeter: fewer
 // pieces only make larger boxes, never miss a cell), each piece's box widened by r.
-std::vector<uint32_t> MeshGrid::cells_along(const Point& p, const Point& q, double r) const {
-  const uint32_t limit = columns_ + rows_;
+std::vector<uint32_t> MeshGrid::cells_along(const Level& level, const Point& p, const Point& q,
+                                            double r) const {
+  const uint32_t limit = level.columns + level.rows;
   double span = 0;
-  if (columns_ > 1) span = std::max(span, std::abs(q.x - p.x) / width_);
-  if (rows_ > 1) span = std::max(span, std::abs(q.y - p.y) / height_);
+  if (level.columns > 1) span = std::max(span, std::abs(q.x - p.x) / level.width);
+  if (level.rows > 1) span = std::max(span, std::abs(q.y - p.y) / level.height);
   const uint32_t k = 1 + (std::isfinite(span) && span < limit ? static_cast<uint32_t>(span) : limit);
   std::vector<uint32_t> cells;
   for (uint32_t i = 0; i < k; ++i) {
     const Point s0 = i == 0 ? p : lerp(p, q, double(i) / k);
     const Point s1 = i + 1 == k ? q : lerp(p, q, double(i + 1) / k);
-    const uint32_t c0 = column(std::min(s0.x, s1.x) - r), c1 = column(std::max(s0.x, s1.x) + r);
-    const uint32_t r0 = row(std::min(s0.y, s1.y) - r), r1 = row(std::max(s0.y, s1.y) + r);
+    const uint32_t c0 = level.column(std::min(s0.x, s1.x) - r, lo_.x),
+                   c1 = level.column(std::max(s0.x, s1.x) + r, lo_.x);
+    const uint32_t r0 = level.row(std::min(s0.y, s1.y) - r, lo_.y),
+                   r1 = level.row(std::max(s0.y, s1.y) + r, lo_.y);
     for (uint32_t y = r0; y <= r1; ++y)
-      for (uint32_t x = c0; x <= c1; ++x) cells.push_back(y * columns_ + x);
+      for (uint32_t x = c0; x <= c1; ++x) cells.push_back(y * level.columns + x);
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   return cells;
 }
 
-std::vector<uint32_t> MeshGrid::gather(const std::vector<uint32_t>& start,
-                                       const std::vector<uint32_t>& items, const Point& p,
-                                       const Point& q, double r) const {
+void MeshGrid::gather(const Level& level, const Point& p, const Point& q, double r,
+                      std::vector<uint32_t>& found) const {
+  if (level.items.empty()) return;
+  for (uint32_t c : cells_along(level, p, q, r))
+    found.insert(found.end(), level.items.begin() + level.start[c],
+                 level.items.begin() + level.start[c + 1]);
+}
+
+std::vector<uint32_t> MeshGrid::vertices_near(const Point& p, const Point& q, double r) const {
   std::vector<uint32_t> found;
-  if (start.empty()) return found;
-  for (uint32_t c : cells_along(p, q, r))
-    found.insert(found.end(), items.begin() + start[c], items.begin() + start[c + 1]);
+  gather(vertices_, p, q, r, found);
   std::sort(found.begin(), found.end());
   found.erase(std::unique(found.begin(), found.end()), found.end());
   return found;
 }
 
-std::vector<uint32_t> MeshGrid::vertices_near(const Point& p, const Point& q, double r) const {
-  return gather(vertex_start_, vertex_items_, p, q, r);
+std::vector<uint32_t> MeshGrid::triangles_near(const Point& p, const Point& q, double r) const {
+  std::vector<uint32_t> found;
+  for (const Level& level : triangles_) gather(level, p, q, r, found);
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  return found;
 }
 
-std::vector<uint32_t> MeshGrid::triangles_near(const Point& p, const Point& q, double r) const {
-  return gather(triangle_start_, triangle_items_, p, q, r);
+std::size_t MeshGrid::triangle_entries() const {
+  std::size_t n = 0;
+  for (const Level& level : triangles_) n += level.items.size();
+  return n;
 }
 
 }  // namespace circumspect::properties::detail

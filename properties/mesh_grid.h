@@ -19,6 +19,11 @@
 
 namespace circumspect::properties::detail {
 
+// Triangles sit in a hierarchy of such grids, each level's cells twice the size of the one
+// below: a triangle in the finest level whose bounding box meets at most 2 × 2 of its cells.
+// Registering every triangle in every cell of its box at the finest level alone made meshes with
+// many long triangles fill it quadratically (a fuzz_refine unit spent 45 s there under ASan); a
+// query visits its path's cells at every level, few at the coarse ones.
 class MeshGrid {
  public:
   // About one cell per vertex over the vertices' bounding box. Requires finite coordinates.
@@ -29,20 +34,27 @@ class MeshGrid {
   std::vector<uint32_t> vertices_near(const Point& p, const Point& q, double r) const;
   // The same for triangles whose bounding box may meet [p, q] widened by r.
   std::vector<uint32_t> triangles_near(const Point& p, const Point& q, double r) const;
+  // Cell entries held for the triangles, over all levels: at most 4 per triangle.
+  std::size_t triangle_entries() const;
 
  private:
-  uint32_t column(double x) const;
-  uint32_t row(double y) const;
-  std::vector<uint32_t> cells_along(const Point& p, const Point& q, double r) const;
-  std::vector<uint32_t> gather(const std::vector<uint32_t>& start,
-                               const std::vector<uint32_t>& items, const Point& p,
-                               const Point& q, double r) const;
+  // One uniform grid: cells of width × height from the common corner lo_.
+  struct Level {
+    double width = 0, height = 0;
+    uint32_t columns = 1, rows = 1;
+    // Compressed cell lists: the items of cell c are items[start[c] .. start[c + 1]).
+    std::vector<uint32_t> start, items;
+    uint32_t column(double x, double lo) const;
+    uint32_t row(double y, double lo) const;
+  };
+  std::vector<uint32_t> cells_along(const Level& level, const Point& p, const Point& q,
+                                    double r) const;
+  void gather(const Level& level, const Point& p, const Point& q, double r,
+              std::vector<uint32_t>& found) const;
 
   Point lo_{0, 0};
-  double width_ = 0, height_ = 0;  // of a cell
-  uint32_t columns_ = 1, rows_ = 1;
-  // Compressed cell lists: the items of cell c are items[start[c] .. start[c + 1]).
-  std::vector<uint32_t> vertex_start_, vertex_items_, triangle_start_, triangle_items_;
+  Level vertices_;
+  std::vector<Level> triangles_;  // finest first
 };
 
 }  // namespace circumspect::properties::detail

@@ -38,10 +38,11 @@ for target in "${targets[@]}"; do
   # libFuzzer's -timeout is for hangs. fuzz_refine refines up to 2·10^4 Steiner points and
   # certifies the mesh exactly, which under ASan takes up to about 9 s on a quiet machine (0.6 s
   # optimised, no sanitizer); 10 s stopped a run on such a unit while builds ran beside it. A
-  # few units take far longer in the check: properties' MeshGrid registers each triangle in
-  # every cell of its bounding box, so meshes with many long triangles fill it quadratically
-  # (a unit of 2026-12-21: 45 s under ASan beside a CI run, 2.5 s optimised; the slowest of a
-  # 10-minute run took 28 s). 60 s keeps such a unit from passing for a hang.
+  # few units took far longer in the check, where properties' MeshGrid registered each triangle
+  # in every cell of its bounding box (a unit of 2026-12-21: 45 s under ASan beside a CI run);
+  # its levels (2026-12-23) took one such unit from 13 s to 4 s under ASan. Units with
+  # coordinates hundreds of orders of magnitude apart still spend 10 s or more in exact
+  # arithmetic under ASan (0.7 s optimised): 60 s keeps such a unit from passing for a hang.
   timeout=10
   [ "$target" = fuzz_refine ] && timeout=60
   scratch=$(mktemp -d)

@@ -14,6 +14,7 @@ circumspect_add_test(properties_tests properties SOURCES
   index_base_test.cpp
   quality_test.cpp
   relabel_test.cpp
+  mesh_grid_test.cpp
   piecewise_test.cpp
   same_subdivision_test.cpp
   valid_test.cpp
