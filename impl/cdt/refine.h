@@ -33,7 +33,9 @@
 //     cascades into the apex;
 //     the budget below is the last guarantee of an end;
 //   - a point that cannot be placed (a circumcentre outside the domain, on a vertex, or a split
-//     whose rounded point would turn a triangle over) leaves its triangle, counted and warned;
+//     whose rounded point would turn a triangle over) leaves its triangle, counted and warned,
+//     and so does a bad triangle whose shortest edge is below 2^-44 of its coordinates (points
+//     put there only make more such triangles);
 //     so does a subsegment shorter than 2^-44 of its coordinates (features a few ulps wide,
 //     such as a segment ending an ulp from another, cannot be resolved in doubles), and so does
 //     a vertex within 2^-40 of a subsegment's line, which does not count as encroaching it

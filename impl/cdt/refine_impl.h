@@ -274,7 +274,7 @@ class Refiner : public Builder<K> {
     if (s.unplaceable)
       say(std::to_string(s.unplaceable) +
           " bad triangles left: their new point fell outside the domain, on a vertex, or could "
-          "not be placed");
+          "not be placed, or their shortest edge is below 2^-44 of their coordinates");
     if (s.bent)
       say(std::to_string(s.bent) +
           " subsegments bent through a vertex within 2^-40 of their coordinates from their line "
@@ -782,6 +782,20 @@ class Refiner : public Builder<K> {
       return;
     }
     const Point &pr = pts_[r], &pp = pts_[p], &pq = pts_[q];
+    // A shortest edge below 2^-44 of the coordinates, where splits stop too: a feature doubles
+    // cannot resolve, and points put there only make more such triangles (bundles of segments
+    // ulps apart: 19,508 circumcentres and off-centres within 2^-39 of one point before the
+    // Steiner budget stopped a 100-point pslg-nearly-parallel). 16 times below the scale of
+    // the guarantee (features of 2^-40 of the coordinates), where Ruppert's edges stay above
+    // the local feature size over a constant.
+    if (s.angle_bad && !s.area_bad) {
+      const double m = std::max({std::abs(pr.x), std::abs(pr.y), std::abs(pp.x), std::abs(pp.y),
+                                 std::abs(pq.x), std::abs(pq.y)});
+      if (m > 0 && std::isfinite(m) && s.shortest < std::log2(m) - 44) {
+        ++rstats_.unplaceable;
+        return;
+      }
+    }
     Point c = circumcentre(pr, pp, pq);
     bool off = false;
     if (s.angle_bad && offconstant_ > 0) {

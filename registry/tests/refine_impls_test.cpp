@@ -12,6 +12,7 @@
 #include <exception>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "fuzz/generators.h"
@@ -246,6 +247,29 @@ TEST_CASE("refine: a boundary piece beside an ulp-thin sliver is split inside th
     CHECK(r.stats.bent >= 1);
     CHECK(r.stats.inward >= 1);
     CHECK(r.stats.unsplittable + r.stats.unplaceable + r.stats.ulp_apexes == 0);
+  }
+}
+
+TEST_CASE("refine: no point is put beside an edge below 2^-44 of the coordinates",
+          "[refine]") {
+  // Bundles of segments a few ulps apart (pslg-nearly-parallel): a bad triangle whose shortest
+  // edge is below 2^-44 of its coordinates is left, counted as unplaceable, as splits stop at
+  // 2^-44. Points put there made more such triangles: at 100 points, seed 2, 20 degrees,
+  // 19,508 circumcentres and off-centres within 2^-39 of one point until the budget of 2·10^4
+  // stopped it; at 10 points, seed 1, 30 degrees, a 24.3 degree triangle was left.
+  const fuzz::Family* family = fuzz::find_family("pslg-nearly-parallel");
+  REQUIRE(family != nullptr);
+  for (const auto& [n, seed, angle] : {std::tuple{10, 1, 30.0}, {10, 2, 30.0}, {100, 2, 20.0}}) {
+    const Input in = family->generate(std::size_t(n), uint64_t(seed));
+    const Refined r = refine(in, angle, 0, true, 20'000);
+    INFO("n=" << n << " seed=" << seed << " --min-angle " << angle << ": "
+              << r.mesh.vertices.size() << " vertices");
+    CHECK_FALSE(r.stats.stopped);
+    const properties::Report report = certify(in, r.mesh, angle, 0, true);
+    INFO(summary(report));
+    if (n == 10) CHECK(report.ok());
+    for (const auto& v : report.violations) CHECK(v.property == "min-angle");
+    CHECK(r.stats.unplaceable > 0);
   }
 }
 
