@@ -748,9 +748,20 @@ class Builder {
                            "), and Steiner points are not allowed (--no-steiner)");
     if (!std::isfinite(x.x) || !std::isfinite(x.y))
       fail("the intersection of two crossing segments is not finite");
+    // Besides the ends, the apexes of the two triangles on (c, d): a vertex that close to the
+    // crossed edge is one the crossing can round to (three segments through one input vertex,
+    // one of them bent by an earlier crossing, crossed another 1 ulp from it, and the Steiner
+    // point there was in no chain the check could trace: fuzz_cdt_differential).
+    uint32_t beside[2] = {kNone, kNone};
+    if (const auto [t, i] = find_edge(c, d); t != kNone) {
+      beside[0] = tris_[t].v[i];
+      const Tri& u = tris_[tris_[t].n[i]];
+      beside[1] = u.v[u.link(t)];
+    }
     uint32_t snap = kNone;
     uint64_t nearest = kSnapUlps + 1;
-    for (uint32_t v : {piece.a, piece.b, c, d}) {
+    for (uint32_t v : {piece.a, piece.b, c, d, beside[0], beside[1]}) {
+      if (v == kNone || v == kGhost) continue;
       const Point& w = pts_[v];
       if (ulps_apart(x.x, w.x) > kOwnUlps || ulps_apart(x.y, w.y) > kOwnUlps) continue;
       const uint64_t apart = steps_apart(x, w, rounding_unit({&x, &w}));
@@ -823,7 +834,10 @@ class Builder {
       unfix(c, d);
       work_.push_back({c, snap, other});
       work_.push_back({snap, d, other});
-      work_.push_back(piece);
+      if (snap == piece.a || snap == piece.b)
+        work_.push_back(piece);
+      else
+        split_piece(piece, snap);  // an apex beside (c, d): both bend through it
       return;
     }
     unfix(c, d);

@@ -103,6 +103,16 @@ std::vector<std::pair<std::string, Input>> hand_cases() {
        {{{0, 0}, {1, 1}, {1, 0x1p-50}, {0x1p-50, 1}, {0.5, 0.5 + 0x1p-52}},
         {{0, 1}, {2, 3}, {2, 4}},
         {}}},
+      // corpus/fuzz_cdt_differential/fuzz-apex-snap-4f2c4bc0.poly, shrunk: segments 0-1 and
+      // 5-6 pass exactly through input vertex 8, where 8-9 starts. Bent at its crossing with
+      // 2-3, segment 0-1 crossed a piece of 5-6 1 ulp from vertex 8, an apex beside the crossed
+      // edge but an end of neither piece: the Steiner point made there was on no chain the
+      // check could trace when carved (segment 5-6 missing, an edge crossing it).
+      {"three segments through one vertex, one bent by a crossing",
+       {{{-0.625, 0.28125}, {-0.875, -0.34375}, {0, -1}, {-1, 0}, {-0.6875, -0.1875},
+         {-0.9375, -0.078125}, {-0.5625, 0.015625}, {-0.75, 0}, {-0.75, -0.03125}, {0, 1}},
+        {{4, 7}, {2, 3}, {0, 1}, {5, 6}, {8, 9}},
+        {}}},
   };
 }
 
