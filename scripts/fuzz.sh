@@ -12,9 +12,9 @@ shift || true
 targets=("$@")
 # Targets with open findings (docs/open-findings/): a short run would stop on a known finding at
 # random, so the default run leaves them out and says so; ctest still replays their corpus, and
-# naming one on the command line runs it. Open: fuzz_cdt (docs/open-findings/cdt/README.md:
-# an induced crossing snapped far beyond the tolerance among subnormal and 1e303 coordinates).
-open_findings=(fuzz_cdt)
+# naming one on the command line runs it. None is open now (fuzz_refine's last one was fixed in
+# issue 8; docs/open-findings/refine/README.md).
+open_findings=()
 if [ ${#targets[@]} -eq 0 ]; then
   targets=()
   for dir in "$root"/corpus/fuzz_*/; do

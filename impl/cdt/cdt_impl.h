@@ -711,6 +711,28 @@ class Builder {
     return steps < 0x1p63 ? static_cast<uint64_t>(steps) : std::numeric_limits<uint64_t>::max();
   }
 
+  // Whether w lies within 2^-41 of their largest |coordinate| (about half the checks'
+  // tolerance T) of the segment [p, q], in doubles scaled to that coordinate (exact scaling; a
+  // choice, not a sign the topology rests on).
+  static bool near_at_own_scale(const Point& w, const Point& p, const Point& q) {
+    const double m = std::max({std::abs(w.x), std::abs(w.y), std::abs(p.x), std::abs(p.y),
+                               std::abs(q.x), std::abs(q.y)});
+    if (!(m > 0) || !std::isfinite(m)) return true;
+    const int e = std::ilogb(m);
+    auto s = [e](const Point& r) { return Point{std::ldexp(r.x, -e), std::ldexp(r.y, -e)}; };
+    const Point a = s(p), b = s(q), v = s(w);
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    double distance;
+    const double t = len2 > 0 ? ((v.x - a.x) * dx + (v.y - a.y) * dy) / len2 : 0;
+    if (!(t > 0))
+      distance = std::hypot(v.x - a.x, v.y - a.y);
+    else if (!(t < 1))
+      distance = std::hypot(v.x - b.x, v.y - b.y);
+    else
+      distance = std::abs(dx * (v.y - a.y) - dy * (v.x - a.x)) / std::sqrt(len2);
+    return distance <= 0x1p-41 + std::ldexp(0x1p-1061, -e);
+  }
+
   // One ulp of the largest |coordinate| of the points: the coarsest spacing of doubles among
   // them, the precision the input has at this scale (the smallest subnormal at least).
   static double rounding_unit(std::initializer_list<const Point*> points) {
@@ -814,6 +836,23 @@ class Builder {
         if (snap == kNone || off < best) best = off, snap = v;
       }
       nearest = steps_apart(x, pts_[snap], rounding_unit({&x, &pts_[snap]}));
+      // The nearest end may still be far from the other piece at its own scale: scaled by the
+      // largest coordinate of all four ends, coordinates 10^600 smaller vanish. An end 1.3e-315
+      // from a subnormal segment, where the checks' tolerance is 8e-320, was taken beside
+      // pieces near 5e303, and the segment was lost (docs/open-findings/cdt, now fixed). Such
+      // a crossing of two segments that do not cross gets a Steiner point, once per pair: a
+      // later crossing of the pair is `again` and snaps.
+      const bool on_cd = snap == c || snap == d;
+      if (!again && same_line == kNone &&
+          !near_at_own_scale(pts_[snap], on_cd ? pa : pc, on_cd ? pb : pd)) {
+        warn(segment_name(piece.owner) + " and " + segment_name(other) +
+             " do not cross, but a piece of one, bent at a rounded intersection, crosses the "
+             "other beyond 2^-41 of their coordinates from every end: a Steiner point is made "
+             "there, the pair's one");
+        snap = kNone;
+        crossed.add(piece.owner, other);
+        ++stats_.induced;
+      }
     }
     if (!induced) crossed.add(piece.owner, other);
     if (snap != kNone) {

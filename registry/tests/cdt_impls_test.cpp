@@ -113,6 +113,17 @@ std::vector<std::pair<std::string, Input>> hand_cases() {
          {-0.9375, -0.078125}, {-0.5625, 0.015625}, {-0.75, 0}, {-0.75, -0.03125}, {0, 1}},
         {{4, 7}, {2, 3}, {0, 1}, {5, 6}, {8, 9}},
         {}}},
+      // Shrunk from a fuzz_cdt finding (corpus/fuzz_cdt/fuzz-far-induced-a442409f.poly):
+      // subnormal points beside points near 5e303. A piece of 4-2, bent at a crossing near
+      // 5e303, crossed segment 1-0, which 4-2 does not cross, and the induced crossing snapped
+      // to the piece's end 2, 1.3e-315 from 1-0, where the tolerance is 8e-320: carved, vertex
+      // 1 was in no triangle and 1-0 was missing.
+      {"an induced crossing far from every end at its own scale",
+       {{{-1.35807730622e-312, 0}, {0, -1.04300337117525e-309}, {-1.32624737e-315,
+         -1.04300337117525e-309}, {2.7430620343968443e+303, 0}, {1, -5.486128381086095e+303},
+         {0, -5.486040316308943e+303}, {0, 0}},
+        {{0, 4}, {4, 2}, {1, 0}, {5, 3}, {6, 4}},
+        {}}},
   };
 }
 
