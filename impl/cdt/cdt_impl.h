@@ -839,9 +839,9 @@ class Builder {
       // The nearest end may still be far from the other piece at its own scale: scaled by the
       // largest coordinate of all four ends, coordinates 10^600 smaller vanish. An end 1.3e-315
       // from a subnormal segment, where the checks' tolerance is 8e-320, was taken beside
-      // pieces near 5e303, and the segment was lost (docs/open-findings/cdt, now fixed). Such
-      // a crossing of two segments that do not cross gets a Steiner point, once per pair: a
-      // later crossing of the pair is `again` and snaps.
+      // pieces near 5e303, and the segment was lost (corpus/fuzz_cdt/fuzz-far-induced-a442409f
+      // .poly). Such a crossing of two segments that do not cross gets a Steiner point, once per
+      // pair: a later crossing of the pair is `again` and snaps.
       const bool on_cd = snap == c || snap == d;
       if (!again && same_line == kNone &&
           !near_at_own_scale(pts_[snap], on_cd ? pa : pc, on_cd ? pb : pd)) {
