@@ -261,7 +261,9 @@ std::string describe_stats(const impl::RefineStats& s) {
   return "stats: circumcentres " + std::to_string(s.circumcentres) + ", off-centres " +
          std::to_string(s.offcentres) + ", splits " + std::to_string(s.splits) + ", corners " +
          std::to_string(s.corners) + ", rungs " + std::to_string(s.rungs) + ", unplaceable " +
-         std::to_string(s.unplaceable) + ", unsplittable " + std::to_string(s.unsplittable) + ", ulp apexes " + std::to_string(s.ulp_apexes) +
+         std::to_string(s.unplaceable) + ", unsplittable " + std::to_string(s.unsplittable) +
+         ", ulp apexes " + std::to_string(s.ulp_apexes) + ", bent " + std::to_string(s.bent) +
+         ", split inward " + std::to_string(s.inward) +
          (s.stopped ? ", stopped at the budget" : "");
 }
 

@@ -711,9 +711,10 @@ class Builder {
     return steps < 0x1p63 ? static_cast<uint64_t>(steps) : std::numeric_limits<uint64_t>::max();
   }
 
-  // Whether w lies within 2^-41 of their largest |coordinate| (about half the checks'
-  // tolerance T) of the segment [p, q], in doubles scaled to that coordinate (exact scaling; a
-  // choice, not a sign the topology rests on).
+  // Whether w lies within 2^-41 of their largest |coordinate| plus 2^-1061 (about half the
+  // checks' tolerance T = 2^-40·M + 2^-1060) of the segment [p, q], in doubles scaled by a power
+  // of two to that coordinate (coordinates far smaller may underflow, which only moves them
+  // onto 0 at that scale; a choice, not a sign the topology rests on).
   static bool near_at_own_scale(const Point& w, const Point& p, const Point& q) {
     const double m = std::max({std::abs(w.x), std::abs(w.y), std::abs(p.x), std::abs(p.y),
                                std::abs(q.x), std::abs(q.y)});
@@ -752,10 +753,13 @@ class Builder {
   // refine left 1e-5 degree triangles at that 10-ulp edge: pslg-near-crossing, --convex-hull).
   // But neither coordinate may move by more than kOwnUlps of its own ulps: a coordinate far
   // smaller than the other has features at its own finer scale, which the snap would erase
-  // (fuzz_cdt: a y of 1e105 moved by 1e139 beside an x of 4e155, and a chain broke). Snapping
-  // to c or d bends the piece through it; to a or b, the edge.
+  // (fuzz_cdt: a y of 1e105 moved by 1e139 beside an x of 4e155, and a chain broke). The apexes
+  // of the two triangles on (c, d) are candidates too (below). Snapping to c or d bends the piece
+  // through it; to a or b, the edge; to an apex, both.
   // A Steiner point is made only at the first crossing of two input segments that cross (every
-  // later one is induced, below): at most one per pair of input segments, whatever the rounding.
+  // later one is induced, below), or at an induced crossing whose nearest end is far from the
+  // other piece at its own scale (below): at most one per pair of input segments, whatever the
+  // rounding.
   static constexpr uint64_t kSnapUlps = 4, kOwnUlps = 1024;
 
   void cross(const Piece& piece, uint32_t c, uint32_t d, CrossedPairs& crossed) {
@@ -850,7 +854,9 @@ class Builder {
              "other beyond 2^-41 of their coordinates from every end: a Steiner point is made "
              "there, the pair's one");
         snap = kNone;
-        crossed.add(piece.owner, other);
+        // The pair only, not `partners`: crossed_on_the_same_line takes partners for segments
+        // that cross where their lines meet, and these do not.
+        crossed.pairs.insert(pair);
         ++stats_.induced;
       }
     }

@@ -7,7 +7,9 @@
 //        kept triangle and an eaten one or a ghost is fixed (protect(): each hull edge that is no
 //        input segment becomes a side of its own, owner kHullSide + k). Refinement only splits kept triangles and
 //        fixed edges, and flips only unfixed edges, so a flip never joins the two regions and
-//        every new triangle inherits the flag of the triangle it was cut from;
+//        every new triangle inherits the flag of the triangle it was cut from; two steps eat a
+//        kept sliver and unfix the edge it shared with the outside, after fixing its other two
+//        (the bend on the hull, bend_through_ulp_apexes, and split_inward);
 //   (R2) the triangulation is the CDT of its vertices and fixed edges (I2 holds after every
 //        insertion: each one is split + Lawson legalize_around, which never flips a fixed edge);
 //   (R3) every kept triangle that was bad when last changed is in bad_, and every fixed edge of
