@@ -148,49 +148,9 @@ Unit decode_unit(const uint8_t* data, std::size_t size) {
   return unit;
 }
 
-// Max |coordinate| over the smallest nonzero feature (a distance between two points, or from a
-// point to a segment whose line it is not on): 0 when there is nothing to grade (one location,
-// or every point at the origin), infinity when a feature underflows to 0. Refinement grades its
-// points down to the local feature size, and rounded split points carry errors relative to the
-// coordinates' magnitude, so this ratio says how many ulps the finest feature spans. Distances
-// are computed in doubles: an approximation is enough for the thresholds below.
-double scale_ratio(const Input& input) {
-  const auto& pts = input.points;
-  double largest = 0, feature = INFINITY;
-  for (const Point& p : pts) largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)});
-  if (largest == 0) return 0;
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    for (std::size_t j = i + 1; j < pts.size(); ++j)
-      if (!(pts[i] == pts[j])) feature = std::min(feature, std::hypot(pts[i].x - pts[j].x, pts[i].y - pts[j].y));
-  for (const Segment& s : input.segments) {
-    const Point &a = pts[s[0]], &b = pts[s[1]];
-    const double length = std::hypot(b.x - a.x, b.y - a.y);
-    if (!(length > 0) || !std::isfinite(length)) continue;
-    for (const Point& p : pts) {
-      if (oracle::orient2d(a, b, p) == 0) continue;
-      const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-      feature = std::min(feature, std::fabs(cross) / length);
-    }
-  }
-  if (feature == INFINITY) return 0;
-  return feature > 0 ? largest / feature : INFINITY;
-}
-
-// Past 2^60 ulps cannot resolve the features, and the budget is spent long before the bounds
-// are met: such units are skipped, not reported.
-constexpr double kMeaningfulScale = 0x1p60;
-// Within 2^40 every feature is wider than the checks' tolerance T = 2^-40·M: the scale at which
-// refine's guarantee is claimed (README).
-constexpr double kResolvedScale = 0x1p40;
-// Ruppert's proof covers about 20.7 degrees; the fuzzer's bounds are 0, 20, 25, 30, 33.
-constexpr double kProvenBound = 20;
-
-// Whether the domain has a corner where Ruppert's proof does not hold: two sides meeting below
-// 60 degrees (floating point, with a margin toward "small"), sides that overlap, cross or touch
-// anywhere but at a common end (every crossing and T-junction counts: conservative), or an input
-// point inside a side. The sides are the input segments and, where the hull bounds the domain
+// The sides of the domain: the input segments and, where the hull bounds the domain
 // (--convex-hull, or no segments), the hull edges through every point on the hull (exact).
-bool small_input_angle(const Input& input, bool keep_convex_hull) {
+std::vector<std::array<Point, 2>> domain_sides(const Input& input, bool keep_convex_hull) {
   const auto& pts = input.points;
   std::vector<std::array<Point, 2>> sides;
   for (const Segment& s : input.segments)
@@ -218,6 +178,54 @@ bool small_input_angle(const Input& input, bool keep_convex_hull) {
         if (!(hull[i] == hull[(i + 1) % hull.size()])) sides.push_back({hull[i], hull[(i + 1) % hull.size()]});
     }
   }
+  return sides;
+}
+
+// Max |coordinate| over the smallest nonzero feature (a distance between two points, or from a
+// point to a side of the domain whose line it is not on: a segment, or a hull edge where the
+// hull bounds the domain; a point 5e-319 inside the hull edge x = 0 was taken for a resolved
+// input before, and the bounds that refine gave up on there for a guarantee): 0 when there is nothing to grade (one location,
+// or every point at the origin), infinity when a feature underflows to 0. Refinement grades its
+// points down to the local feature size, and rounded split points carry errors relative to the
+// coordinates' magnitude, so this ratio says how many ulps the finest feature spans. Distances
+// are computed in doubles: an approximation is enough for the thresholds below.
+double scale_ratio(const Input& input, bool keep_convex_hull) {
+  const auto& pts = input.points;
+  double largest = 0, feature = INFINITY;
+  for (const Point& p : pts) largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)});
+  if (largest == 0) return 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j)
+      if (!(pts[i] == pts[j])) feature = std::min(feature, std::hypot(pts[i].x - pts[j].x, pts[i].y - pts[j].y));
+  for (const auto& [a, b] : domain_sides(input, keep_convex_hull)) {
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    if (!(length > 0) || !std::isfinite(length)) continue;
+    for (const Point& p : pts) {
+      if (oracle::orient2d(a, b, p) == 0) continue;
+      const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      feature = std::min(feature, std::fabs(cross) / length);
+    }
+  }
+  if (feature == INFINITY) return 0;
+  return feature > 0 ? largest / feature : INFINITY;
+}
+
+// Past 2^60 ulps cannot resolve the features, and the budget is spent long before the bounds
+// are met: such units are skipped, not reported.
+constexpr double kMeaningfulScale = 0x1p60;
+// Within 2^40 every feature is wider than the checks' tolerance T = 2^-40·M: the scale at which
+// refine's guarantee is claimed (README).
+constexpr double kResolvedScale = 0x1p40;
+// Ruppert's proof covers about 20.7 degrees; the fuzzer's bounds are 0, 20, 25, 30, 33.
+constexpr double kProvenBound = 20;
+
+// Whether the domain has a corner where Ruppert's proof does not hold: two sides meeting below
+// 60 degrees (floating point, with a margin toward "small"), sides that overlap, cross or touch
+// anywhere but at a common end (every crossing and T-junction counts: conservative), or an input
+// point inside a side (domain_sides).
+bool small_input_angle(const Input& input, bool keep_convex_hull) {
+  const auto& pts = input.points;
+  const std::vector<std::array<Point, 2>> sides = domain_sides(input, keep_convex_hull);
   auto on_open = [](const Point& a, const Point& b, const Point& p) {
     return !(p == a) && !(p == b) && oracle::orient2d(a, b, p) == 0 &&
            std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
@@ -280,7 +288,7 @@ std::string describe_stats(const impl::RefineStats& s) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const Unit unit = decode_unit(data, size);
-  const double ratio = scale_ratio(unit.input);
+  const double ratio = scale_ratio(unit.input, unit.bounds.keep_convex_hull);
   if (!(ratio <= kMeaningfulScale)) return 0;
   Options options;
   options.kernel = Kernel::robust;
