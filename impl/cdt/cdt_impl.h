@@ -721,17 +721,17 @@ class Builder {
     if (!(m > 0) || !std::isfinite(m)) return true;
     const int e = std::ilogb(m);
     auto s = [e](const Point& r) { return Point{std::ldexp(r.x, -e), std::ldexp(r.y, -e)}; };
-    const Point a = s(p), b = s(q), v = s(w);
-    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-    double distance;
-    const double t = len2 > 0 ? ((v.x - a.x) * dx + (v.y - a.y) * dy) / len2 : 0;
-    if (!(t > 0))
-      distance = std::hypot(v.x - a.x, v.y - a.y);
-    else if (!(t < 1))
-      distance = std::hypot(v.x - b.x, v.y - b.y);
-    else
-      distance = std::abs(dx * (v.y - a.y) - dy * (v.x - a.x)) / std::sqrt(len2);
-    return distance <= 0x1p-41 + std::ldexp(0x1p-1061, -e);
+    return distance_to_piece(s(w), s(p), s(q)) <= 0x1p-41 + std::ldexp(0x1p-1061, -e);
+  }
+
+  // The distance from w to the segment [p, q] (to its nearer end beyond either end, or when it
+  // has length 0), in doubles: callers scale the points first so that no product overflows.
+  static double distance_to_piece(const Point& w, const Point& p, const Point& q) {
+    const double dx = q.x - p.x, dy = q.y - p.y, len2 = dx * dx + dy * dy;
+    const double t = ((w.x - p.x) * dx + (w.y - p.y) * dy) / len2;
+    if (!(t > 0)) return std::hypot(w.x - p.x, w.y - p.y);
+    if (!(t < 1)) return std::hypot(w.x - q.x, w.y - q.y);
+    return std::abs(dx * (w.y - p.y) - dy * (w.x - p.x)) / std::sqrt(len2);
   }
 
   // One ulp of the largest |coordinate| of the points: the coarsest spacing of doubles among
@@ -825,12 +825,7 @@ class Builder {
       // Distance to the piece, not its line: an end far along the line's extension (nearly
       // collinear segments) is no crossing of the piece.
       auto off_line = [&](uint32_t v, const Point& p0, const Point& q0) {
-        const Point p = scaled(p0), q = scaled(q0), w = scaled(pts_[v]);
-        const double dx = q.x - p.x, dy = q.y - p.y, len2 = dx * dx + dy * dy;
-        const double t = ((w.x - p.x) * dx + (w.y - p.y) * dy) / len2;
-        if (!(t > 0)) return std::hypot(w.x - p.x, w.y - p.y);
-        if (!(t < 1)) return std::hypot(w.x - q.x, w.y - q.y);
-        return std::abs(dx * (w.y - p.y) - dy * (w.x - p.x)) / std::sqrt(len2);
+        return distance_to_piece(scaled(pts_[v]), scaled(p0), scaled(q0));
       };
       // off_line is finite for any finite input (the scaled coordinates are at most 1 and a
       // zero length takes the distance to the end), so an induced crossing always snaps.
