@@ -283,6 +283,7 @@ std::string timed_runs(const Subject& subject, const Input& input, const Options
     analyse(input, mesh, *expect, out);
     out["corners"] = count_text(stats.corners);
     out["unplaceable"] = count_text(stats.unplaceable);
+    out["flat"] = count_text(stats.flat);
     out["unsplittable"] = count_text(stats.unsplittable);
     out["stopped"] = stats.stopped ? "1" : "0";
   }
@@ -368,7 +369,7 @@ void collect_notes(const std::string& where, const std::string& name, const Meas
   if (!m.failure.empty()) return;
   const Fields& f = m.first;
   std::string left;
-  for (const char* key : {"corners", "unplaceable", "unsplittable"})
+  for (const char* key : {"corners", "flat", "unplaceable", "unsplittable"})
     if (f.count(key) && f.at(key) != "0") left += std::string(left.empty() ? "" : ", ") + key +
                                                    " " + f.at(key);
   if (f.count("stopped") && f.at("stopped") == "1") left += (left.empty() ? "" : ", ") +

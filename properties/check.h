@@ -137,6 +137,14 @@ std::string describe(const Violation& violation, unsigned index_base = 0);
 // excuses counts as a rung; the others excused as corners are counted in a note of their own
 // ("min-angle: N triangles below the bound are excused as corners between two input segments
 // at input vertex 0 and crossings of segments at vertex 9 (T = …)").
+// And a triangle needs no rung when the input itself has a feature below the tolerance there:
+// a corner r below the bound is excused when the edge (p, q) opposite it joins two input points
+// at different locations within T of each other (|pq| <= T with M the larger |coordinate| of
+// p and q, exact; the vertices must be the input's, not Steiner points put there). No
+// refinement in doubles resolves such a pair (the bundles of segments whose ends are ulps apart,
+// pslg-nearly-parallel): every triangle that sees it from afar is a needle. Counted in a note
+// of its own ("… excused as facing an edge between two input points within T of each other (a
+// feature of the input at the scale of rounding) at input vertices 3, 17 (T = …)").
 // Precisely: one excused corner excuses the triangle (its other corners may be below the bound
 // too: at |ap| = 2|aq| and 20°, the corner at p is about 17.9°); an undecided corner (within
 // 2^-300 of the bound) is excused by the same rule; two segments along one ray (0°: overlapping

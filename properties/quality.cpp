@@ -43,6 +43,10 @@
 // No 60° test and no ratio test. Every corner is tried as a rung first, so a triangle that a
 // rung excuses is counted as a rung; the corners get a note of their own, naming the vertices r.
 //
+// The input-feature excuse (check.h): a corner below the bound facing an edge between two input
+// points at different locations within T of each other (the vertices' original numbers are
+// input indices and their mesh coordinates the input's). Tried after the rung and the corner.
+//
 // Cost: nothing until a triangle needs an excuse. Then, once per mesh, the SegmentIndex of the
 // tolerance tests; per mesh vertex that ends a candidate rung, once, the segments within T of
 // it; per pair of segments, once, where they meet (a common end, or the mesh vertices within T
@@ -373,6 +377,17 @@ std::string excuse_note(const Context& ctx, const std::string& what, std::vector
          ")";
 }
 
+// The input-feature excuse (check.h): mesh vertices u and v (local numbers) are two input
+// points at different locations, each within T of the other.
+bool input_feature(const Context& ctx, uint32_t u, uint32_t v) {
+  const uint32_t a = ctx.vid(u), b = ctx.vid(v);
+  const std::size_t n = ctx.input.points.size();
+  if (a >= n || b >= n) return false;
+  const Point &p = ctx.input.points[a], &q = ctx.input.points[b];
+  if (p == q || ctx.lp(u) != p || ctx.lp(v) != q) return false;
+  return oracle::within_tolerance(p, p, q);
+}
+
 }  // namespace
 
 void check_min_angle(Context& ctx, Violations& out) {
@@ -387,6 +402,7 @@ void check_min_angle(Context& ctx, Violations& out) {
   RungExcuse excuse(ctx);
   std::vector<uint32_t> apexes;   // per triangle a rung excuses, its apex (mesh vertex)
   std::vector<uint32_t> corners;  // per triangle excused as a corner, the corner (mesh vertex)
+  std::vector<uint32_t> features;  // per triangle facing an input feature below T, an end of it
   const auto& tris = ctx.ltriangles();
   for (uint32_t t = 0; t < tris.size(); ++t) {
     int first = -1;  // the first corner below the bound (or undecided): the one reported
@@ -420,6 +436,13 @@ void check_min_angle(Context& ctx, Violations& out) {
       if (corner) corners.push_back(ctx.vid(tris[t][k]));
     }
     if (corner) continue;
+    bool feature = false;
+    for (int i = 0; i < n_below && !feature; ++i) {
+      const int k = below[i];
+      feature = input_feature(ctx, tris[t][(k + 1) % 3], tris[t][(k + 2) % 3]);
+      if (feature) features.push_back(ctx.vid(tris[t][(k + 1) % 3]));
+    }
+    if (feature) continue;
     const uint32_t v = tris[t][first];
     const Point &a = ctx.lp(v), &b = ctx.lp(tris[t][(first + 1) % 3]),
                 &c = ctx.lp(tris[t][(first + 2) % 3]);
@@ -437,6 +460,11 @@ void check_min_angle(Context& ctx, Violations& out) {
     ctx.notes.push_back(excuse_note(ctx, "rungs across input angles below 60°", apexes));
   if (!corners.empty())
     ctx.notes.push_back(excuse_note(ctx, "corners between two input segments", corners));
+  if (!features.empty())
+    ctx.notes.push_back(excuse_note(
+        ctx, "facing an edge between two input points within T of each other (a feature of the "
+             "input at the scale of rounding)",
+        features));
 }
 
 void check_max_area(Context& ctx, Violations& out) {

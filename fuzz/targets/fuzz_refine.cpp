@@ -268,7 +268,8 @@ std::string format_bounds(const Bounds& b) {
 std::string describe_stats(const impl::RefineStats& s) {
   return "stats: circumcentres " + std::to_string(s.circumcentres) + ", off-centres " +
          std::to_string(s.offcentres) + ", splits " + std::to_string(s.splits) + ", corners " +
-         std::to_string(s.corners) + ", rungs " + std::to_string(s.rungs) + ", unplaceable " +
+         std::to_string(s.corners) + ", rungs " + std::to_string(s.rungs) + ", flat " +
+         std::to_string(s.flat) + ", unplaceable " +
          std::to_string(s.unplaceable) + ", unsplittable " + std::to_string(s.unsplittable) +
          ", ulp apexes " + std::to_string(s.ulp_apexes) + ", bent " + std::to_string(s.bent) +
          ", split inward " + std::to_string(s.inward) +
@@ -323,7 +324,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // other property are findings.
   const bool guaranteed = unit.bounds.min_angle_deg <= kProvenBound && ratio <= kResolvedScale &&
                           !small_input_angle(unit.input, unit.bounds.keep_convex_hull);
-  const bool gave_up = stats.unplaceable + stats.unsplittable + stats.ulp_apexes > 0;
+  const bool gave_up = stats.unplaceable + stats.unsplittable + stats.ulp_apexes + stats.flat > 0;
   const bool only_bounds = std::all_of(result.violations.begin(), result.violations.end(),
                                        [](const properties::Violation& v) {
                                          return v.property == "min-angle" || v.property == "max-area";

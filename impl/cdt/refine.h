@@ -26,23 +26,33 @@
 //     splits there follow concentric shells around the apex from the first one on, and a
 //     triangle whose angle below the bound is opposite a rung across such an angle is left,
 //     counted and warned — its shortest edge joins points split onto two sides that meet below
-//     60 degrees at an apex a (an input vertex, or the crossing of two segments), the angle
+//     60 degrees at an apex a (an input vertex, or the crossing of two segments; sides that
+//     leave vertices within 2^-40 of each other, a cluster of segment ends ulps apart, meet at
+//     each of them, and a side's direction is toward its far end, not its first piece), the angle
 //     between them at a below 60 degrees too, neither at a, one at most twice as far from a as
 //     the other, and the corner of its small angle at most twice the farther distance from a
 //     (the rule the min-angle checker excuses, properties/check.h). Inserting there is what
 //     cascades into the apex;
 //     the budget below is the last guarantee of an end;
-//   - a point that cannot be placed (a circumcentre outside the domain, on a vertex, or a split
-//     whose rounded point would turn a triangle over) leaves its triangle, counted and warned,
-//     and so does a bad triangle whose shortest edge is below 2^-44 of its coordinates (points
-//     put there only make more such triangles);
+//   - a point beyond the domain's boundary splits the subsegment in the way (Ruppert's rule;
+//     it happens behind a vertex at the scale of rounding from a subsegment, which does not
+//     count as encroaching it, below);
+//   - a bad triangle whose three corners lie within 2^-40 of their coordinates of two sides
+//     not on one line (where they cross, meet, or run ulps apart) is left, counted and warned:
+//     no point put there separates them;
+//   - a point that cannot be placed (on a vertex, or a split whose rounded point would turn a
+//     triangle over) leaves its triangle, counted and warned, and so does a bad triangle whose
+//     shortest edge is below 2^-44 of its coordinates (points put there only make more such
+//     triangles);
 //     so does a subsegment shorter than 2^-44 of its coordinates (features a few ulps wide,
 //     such as a segment ending an ulp from another, cannot be resolved in doubles), and so does
 //     a vertex within 2^-40 of a subsegment's line, which does not count as encroaching it
 //     (splits would follow it down to an ulp): each such pair left in the mesh is counted;
 //     before refining, such a vertex on another segment (a segment ending an ulp from another,
 //     or from the hull) has the subsegment bent through it instead (refine_impl.h), which
-//     leaves no sliver there;
+//     leaves no sliver there; during refinement too, after a split beside such a subsegment,
+//     or in place of a split no rounded point can make; a bend keeps the vertex within 2^-40
+//     of every side the piece belongs to;
 //   - options.max_steiner bounds the points refinement adds: reaching it stops cleanly with a
 //     warning, the mesh as it is (still a valid CDT of its vertices, every segment present).
 // Constructed points are rounded: a split point lies within a few ulps of its segment, which
@@ -66,6 +76,7 @@ struct RefineStats {
   uint64_t splits = 0;          // subsegments split (encroached, or in place of a point)
   uint64_t corners = 0;         // bad triangles left: their small angle is between two segments
   uint64_t rungs = 0;           // bad triangles left as rungs across small input angles
+  uint64_t flat = 0;            // … within 2^-40 of two segments not on one line (rounding scale)
   uint64_t unplaceable = 0;     // bad triangles left because no point could be placed
   uint64_t unsplittable = 0;    // encroached subsegments left (too short, or no valid split point)
   uint64_t ulp_apexes = 0;      // subsegments left encroached by a vertex at the scale of rounding

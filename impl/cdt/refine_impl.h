@@ -137,6 +137,7 @@ class Refiner : public Builder<K> {
         this->set_fixed(t, i, true);
         const uint32_t a = tris_[t].v[next3(i)], b = tris_[t].v[prev3(i)];
         owner_[edge_key(a, b)] = kHullSide + hull_sides_++;
+        hull_ends_.push_back({pts_[a], pts_[b]});
       }
     }
   }
@@ -159,47 +160,131 @@ class Refiner : public Builder<K> {
       for (int i = 0; i < 3; ++i)
         if (tris_[t].is_fixed(i)) todo.push_back({tris_[t].v[next3(i)], tris_[t].v[prev3(i)]});
     }
-    std::unordered_set<uint64_t> bent;  // (owner, vertex)
+    bend_all(todo);
+  }
+
+  // After a split at v: the subsegments opposite v that v now lies beside at the scale of
+  // rounding (a piece of a bundle ulps from another piece that was split) bend through it, as
+  // before refinement; encroached() passes such pieces over, and their neighbours could not be
+  // split (pslg-nearly-parallel with --convex-hull: a 2.3-long piece beside a split chain).
+  void bend_beside(uint32_t v) {
+    std::vector<std::pair<uint32_t, uint32_t>> todo;
+    this->rotate(v, [&](uint32_t t) {
+      const Tri& X = tris_[t];
+      const int k = X.index(v);
+      if (kept(t) && X.is_fixed(k)) todo.push_back({X.v[next3(k)], X.v[prev3(k)]});
+      return false;
+    });
+    if (bend_all(todo, 44)) after_insert(v);
+  }
+
+  // Whether any bent; `below` as bend's.
+  bool bend_all(std::vector<std::pair<uint32_t, uint32_t>>& todo, int below = 40) {
+    bool any = false;
     while (!todo.empty()) {
       const auto [a, b] = todo.back();
       todo.pop_back();
-      const auto [t, i] = this->find_edge(a, b);
-      if (t == kNone || !tris_[t].is_fixed(i)) continue;
-      const uint32_t u = tris_[t].n[i];
-      const uint32_t owner = owner_of(a, b);
-      if (owner == kNone) continue;
-      for (const auto& [x, k, y] : {std::tuple{t, i, u}, std::tuple{u, tris_[u].link(t), t}}) {
-        const bool flat = kept(y), outer = tris_[y].ghost();
-        if (!kept(x) || !(flat || outer)) continue;
-        const uint32_t w = tris_[x].v[k];
-        if (!encroaches(pts_[w], pts_[a], pts_[b]) ||
-            !at_rounding_scale(pts_[w], pts_[a], pts_[b]) || !on_another_segment(w, owner))
-          continue;
-        // Off the hull the sliver goes, and with it its corners at a and b: each must keep
-        // another kept triangle (two ulp-close vertices on the hull would otherwise leave one
-        // in none).
-        if (outer && !(kept_beside(a, x) && kept_beside(b, x))) continue;
-        if (!bent.insert(uint64_t{owner} << 32 | w).second) continue;
-        this->set_fixed(t, i, false);
-        owner_.erase(edge_key(a, b));
-        for (uint32_t e : {a, b}) {
-          const auto [z, j] = this->find_edge(e, w);
-          if (z == kNone) fail("a sliver's edge is no edge (bending a subsegment)");
-          this->set_fixed(z, j, true);
-          owner_.try_emplace(edge_key(e, w), owner);
-          todo.push_back({e, w});
-        }
-        if (flat) {
-          stack_.clear();
-          stack_.push_back({t, i});
-          this->legalize_all();
-        } else {
-          eaten_[x] = 1;
-        }
-        ++rstats_.bent;
-        break;
-      }
+      const uint32_t w = bend(a, b, below);
+      if (w == kNone) continue;
+      any = true;
+      todo.push_back({a, w});
+      todo.push_back({b, w});
     }
+    return any;
+  }
+
+  // One bend of the rule above: subsegment (a, b) through the apex w of a triangle beside it,
+  // which becomes the vertex between its two new pieces; w, or kNone when no apex qualifies.
+  // Also during refinement, for a subsegment with no valid split point (split_segment): in a
+  // bundle of segments ulps apart a piece beside a sliver whose apex lies on another segment
+  // of the bundle can only bend through it.
+  // The vertex must lie within 2^-below of the coordinates of the piece's line: 2^-40, the
+  // checkers' tolerance, where the piece could not be split otherwise; 2^-44 (some 256 ulps)
+  // beside a new split point, where the piece could still be split: at 2^-40 there, on segments
+  // 10^10 longer than their distance apart, a bend 3000 ulps wide turned the refinement into
+  // 1.4·10^4 failed splits, each growing a cavity of exact tests (fuzz_refine timed out).
+  uint32_t bend(uint32_t a, uint32_t b, int below = 40) {
+    const auto [t, i] = this->find_edge(a, b);
+    if (t == kNone || !tris_[t].is_fixed(i)) return kNone;
+    const uint32_t u = tris_[t].n[i];
+    const uint32_t owner = owner_of(a, b);
+    if (owner == kNone) return kNone;
+    // The other sides a bend made this piece part of (owner_ names one): w must be within T of
+    // each, or its chain, bent with this one, would leave its tolerance (pslg-crossing-stars
+    // lost a segment so, bending a piece at a crossing of several segments).
+    std::vector<uint32_t> sides{owner};
+    if (const auto it = also_.find(edge_key(a, b)); it != also_.end())
+      sides.insert(sides.end(), it->second.begin(), it->second.end());
+    for (const auto& [x, k, y] : {std::tuple{t, i, u}, std::tuple{u, tris_[u].link(t), t}}) {
+      // Beyond a hull side lies a ghost, or a sliver bent off the hull before (the next
+      // vertex of a cluster ulps inside the hull: a chain bends through each in turn).
+      const bool flat = kept(y), outer = !kept(y);
+      if (!kept(x) || !(flat || outer)) continue;
+      const uint32_t w = tris_[x].v[k];
+      // And within T of the side itself, not only of the piece's line: pieces bent before
+      // are off their side by up to that, and bends of bends would add up past T.
+      if (!encroaches(pts_[w], pts_[a], pts_[b]) ||
+          !at_rounding_scale(pts_[w], pts_[a], pts_[b], below) || !on_another_segment(w, owner))
+        continue;
+      if (!std::all_of(sides.begin(), sides.end(), [&](uint32_t side) {
+            const std::pair<Point, Point> ends = side_ends(side);
+            return within_side(pts_[w], ends.first, ends.second);
+          }))
+        continue;
+      // Off the hull the sliver goes, and with it its corners at a and b: each must keep
+      // another kept triangle (two ulp-close vertices on the hull would otherwise leave one
+      // in none).
+      if (outer && !(kept_beside(a, x) && kept_beside(b, x))) continue;
+      if (!bent_.insert(uint64_t{owner} << 32 | w).second) continue;
+      this->set_fixed(t, i, false);
+      owner_.erase(edge_key(a, b));
+      also_.erase(edge_key(a, b));
+      for (uint32_t e : {a, b}) {
+        const auto [z, j] = this->find_edge(e, w);
+        if (z == kNone) fail("a sliver's edge is no edge (bending a subsegment)");
+        this->set_fixed(z, j, true);
+        const uint64_t key = edge_key(e, w);
+        const auto [it, fresh] = owner_.try_emplace(key, owner);
+        for (uint32_t side : sides)
+          if (side != it->second) add_also(key, side);
+      }
+      if (flat) {
+        stack_.clear();
+        stack_.push_back({t, i});
+        flipped_.clear();
+        this->legalize_all(&flipped_);
+        // During refinement the triangles the flips made are examined like an insertion's
+        // (before it, refine() examines every triangle).
+        if (refining_)
+          for (uint32_t f : flipped_) {
+            consider(f);
+            for (int e = 0; e < 3; ++e)
+              if (tris_[f].is_fixed(e)) segments_.push_back({tris_[f].v[next3(e)], tris_[f].v[prev3(e)]});
+          }
+      } else {
+        eaten_[x] = 1;
+      }
+      ++rstats_.bent;
+      return w;
+    }
+    return kNone;
+  }
+
+  // A shared piece (a, b) split at v leaves two pieces of the same sides.
+  void share_pieces(uint32_t a, uint32_t b, uint32_t v) {
+    const auto it = also_.find(edge_key(a, b));
+    if (it == also_.end()) return;
+    const std::vector<uint32_t> sides = std::move(it->second);
+    also_.erase(it);
+    for (const uint64_t key : {edge_key(a, v), edge_key(v, b)})
+      for (uint32_t side : sides) add_also(key, side);
+  }
+
+  void add_also(uint64_t key, uint32_t side) {
+    if (owner_of(static_cast<uint32_t>(key >> 32), static_cast<uint32_t>(key & 0xffffffffu)) == side)
+      return;
+    std::vector<uint32_t>& list = also_[key];
+    if (std::find(list.begin(), list.end(), side) == list.end()) list.push_back(side);
   }
 
   // Whether a kept triangle other than x has vertex v.
@@ -273,6 +358,10 @@ class Refiner : public Builder<K> {
       say(std::to_string(s.rungs) +
           " triangles left below the angle bound as rungs across input angles below 60 degrees "
           "(their shortest edge joins two sides of such an angle, near its apex)");
+    if (s.flat)
+      say(std::to_string(s.flat) +
+          " bad triangles left within 2^-40 of their coordinates of two segments not on one line "
+          "(closer than that there: a feature at the scale of rounding)");
     if (s.unplaceable)
       say(std::to_string(s.unplaceable) +
           " bad triangles left: their new point fell outside the domain, on a vertex, or could "
@@ -350,7 +439,7 @@ class Refiner : public Builder<K> {
   // Whether w lies within 2^-40 of the largest coordinate of the line through a and b: at the
   // scale of rounding (the checkers' tolerance T), where doubles cannot separate it from the
   // segment. Floating point on edge vectors scaled by a power of two.
-  static bool at_rounding_scale(const Point& w, const Point& a, const Point& b) {
+  static bool at_rounding_scale(const Point& w, const Point& a, const Point& b, int below = 40) {
     double dx = b.x - a.x, dy = b.y - a.y, wx = w.x - a.x, wy = w.y - a.y;
     const double m = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
     const double big = std::max({std::abs(dx), std::abs(dy), std::abs(wx), std::abs(wy)});
@@ -358,7 +447,7 @@ class Refiner : public Builder<K> {
     const int e = std::ilogb(big);
     dx = std::ldexp(dx, -e), dy = std::ldexp(dy, -e), wx = std::ldexp(wx, -e), wy = std::ldexp(wy, -e);
     const double distance = std::ldexp(std::abs(dx * wy - dy * wx) / std::hypot(dx, dy), e);
-    return distance <= std::ldexp(m, -40);
+    return distance <= std::ldexp(m, -below);
   }
 
   // An apex at the scale of rounding from the subsegment's line does not count: a vertex an
@@ -513,6 +602,24 @@ class Refiner : public Builder<K> {
         x = y;
       }
       if (kept(x) && !kept(tris_[x].n[k]) && split_inward(x, k, candidates)) return true;
+      if (const uint32_t w = bend(a, b); w != kNone) {
+        after_insert(w);
+        return true;
+      }
+      // Or a sliver beside it is bounded by another fixed edge that its apex (a or b) lies
+      // beside at the scale of rounding (two chains of a bundle leaving one vertex): that
+      // edge bends through it, and the sliver goes.
+      for (const auto& [x2, k2] : {std::pair{t, i}, std::pair{tris_[t].n[i], tris_[tris_[t].n[i]].link(t)}}) {
+        if (!kept(x2)) continue;
+        const Tri X = tris_[x2];
+        for (int e : {next3(k2), prev3(k2)}) {
+          if (!X.is_fixed(e)) continue;
+          if (const uint32_t w = bend(X.v[next3(e)], X.v[prev3(e)]); w != kNone) {
+            after_insert(w);
+            return true;
+          }
+        }
+      }
       ++rstats_.unsplittable;
       return false;
     }
@@ -523,29 +630,47 @@ class Refiner : public Builder<K> {
     stack_.clear();
     this->split_edge(t, i, id);
     inherit(before, {t, u});
+    share_pieces(a, b, id);
     this->legalize_around(id, rstats_.cdt.segment_flips);
     legalize_star(id);
     last_ = vtri_[id];
     ++rstats_.splits;
     after_insert(id);
+    bend_beside(id);
     return true;
   }
 
-  // Whether a vertex joined to v lies within 2^-40 of their coordinates of it (Chebyshev).
-  bool ulp_neighbour(uint32_t v) {
+  // Where a side leaves o through its next chain vertex x: the end of the side beyond x (by the
+  // sign of (x - o)·(e1 - e0)), or, when o lies within 2^-40 of its coordinates of an end
+  // (Chebyshev), the other end, whichever way the first piece was bent.
+  Point toward(uint32_t side, const Point& o, const Point& x) const {
+    const auto [e0, e1] = side_ends(side);
+    auto near = [&](const Point& e) {
+      const double m = std::max({std::abs(o.x), std::abs(o.y), std::abs(e.x), std::abs(e.y)});
+      return std::max(std::abs(o.x - e.x), std::abs(o.y - e.y)) <= std::ldexp(m, -40);
+    };
+    if (near(e0)) return e1;
+    if (near(e1)) return e0;
+    return (x.x - o.x) * (e1.x - e0.x) + (x.y - o.y) * (e1.y - e0.y) >= 0 ? e1 : e0;
+  }
+
+  // The vertices that existed before refinement, joined to v and within 2^-40 of their
+  // coordinates of it (Chebyshev).
+  std::vector<uint32_t> cluster_of(uint32_t v) {
+    std::vector<uint32_t> near;
     const Point& p = pts_[v];
-    bool found = false;
     this->rotate(v, [&](uint32_t t) {
-      const Tri& X = tris_[t];
-      for (uint32_t w : X.v) {
-        if (w == v || w == kGhost) continue;
+      for (uint32_t w : tris_[t].v) {
+        if (w == v || w == kGhost || w >= base_) continue;
         const Point& q = pts_[w];
         const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
-        if (std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) <= std::ldexp(m, -40)) found = true;
+        if (std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) <= std::ldexp(m, -40) &&
+            std::find(near.begin(), near.end(), w) == near.end())
+          near.push_back(w);
       }
-      return found;
+      return false;
     });
-    return found;
+    return near;
   }
 
   // A subsegment on the domain's boundary (not kept beyond: the hull, a hole, the outside)
@@ -560,9 +685,9 @@ class Refiner : public Builder<K> {
   bool split_inward(uint32_t t, int i, const std::vector<Point>& candidates) {
     const Tri T = tris_[t];
     const uint32_t a = T.v[i], b = T.v[next3(i)], c = T.v[prev3(i)];
-    // Not beside a cluster of vertices an ulp apart (ends of nearly parallel segments): the
-    // splits would follow shells down into it (a 10-point bundle grew from 17 vertices to 348).
-    if (ulp_neighbour(b) || ulp_neighbour(c)) return false;
+    // Beside a cluster of vertices an ulp apart (ends of nearly parallel segments) too: the
+    // shells there follow the cluster as one apex (find_apexes), so the splits no longer chase
+    // each other down into it (a 10-point bundle had grown from 17 vertices to 348 before).
     const Point* chosen = nullptr;
     for (const Point& q : candidates)
       if (K::orient2d(pts_[b], pts_[c], q) > 0 && K::orient2d(pts_[a], pts_[b], q) > 0 &&
@@ -585,6 +710,7 @@ class Refiner : public Builder<K> {
       this->set_fixed(z, j, true);
       owner_.try_emplace(edge_key(e, id), owner);
     }
+    share_pieces(b, c, id);
     this->legalize_around(id, rstats_.cdt.segment_flips);
     legalize_star(id);
     auto [z, j] = this->find_edge(b, c);
@@ -641,23 +767,36 @@ class Refiner : public Builder<K> {
   // After protect(), from the mesh: at every vertex that existed before refinement (an input
   // vertex or a crossing), the fixed edges leaving it, by side; two sides leaving at an angle
   // below 60 degrees make the vertex an apex, where they meet (meet_).
+  // A side leaves v toward the end of it farther from v, not toward the next vertex of its
+  // chain: a chain bent through a vertex an ulp away (a cluster of segment ends ulps apart, at
+  // the end of a bundle) leaves in a direction that rounding chose, and the small angles at
+  // the cluster went unseen (a cascade of 1.5·10^4 points beside one on pslg-nearly-parallel).
   void find_apexes() {
     apex_.assign(pts_.size(), 0);
-    std::vector<std::pair<uint32_t, uint32_t>> out;  // (far end, side)
+    std::vector<std::pair<Point, uint32_t>> out;  // (the side's far end, side)
     for (uint32_t v = 0; v < base_; ++v) {
       if (vtri_[v] == kNone) continue;
       out.clear();
-      this->rotate(v, [&](uint32_t t) {
-        const Tri& T = tris_[t];
-        const int k = T.index(v);
-        if (T.is_fixed(prev3(k))) out.push_back({T.v[next3(k)], owner_of(v, T.v[next3(k)])});
-        return false;
-      });
       const Point& o = pts_[v];
+      auto sides_at = [&](uint32_t w) {
+        this->rotate(w, [&](uint32_t t) {
+          const Tri& T = tris_[t];
+          const int k = T.index(w);
+          if (!T.is_fixed(prev3(k))) return false;
+          const uint32_t side = owner_of(w, T.v[next3(k)]);
+          if (side == kNone) return false;
+          out.push_back({toward(side, o, pts_[T.v[next3(k)]]), side});
+          return false;
+        });
+      };
+      sides_at(v);
+      // And the sides leaving the vertices joined to v within 2^-40 of their coordinates (a
+      // cluster of segment ends ulps apart): they meet at v as far as any split can tell.
+      for (uint32_t w : cluster_of(v)) sides_at(w);
       for (std::size_t i = 0; i < out.size(); ++i)
         for (std::size_t j = i + 1; j < out.size(); ++j) {
           if (out[i].second == out[j].second) continue;
-          const Point &x = pts_[out[i].first], &y = pts_[out[j].first];
+          const Point &x = out[i].first, &y = out[j].first;
           const double ux = x.x - o.x, uy = x.y - o.y, wx = y.x - o.x, wy = y.y - o.y;
           const double angle = std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy);
           if (!(angle < std::numbers::pi / 3 + 1e-9)) continue;  // a margin toward shells
@@ -698,6 +837,75 @@ class Refiner : public Builder<K> {
     if (!T.is_fixed(prev3(k)) || !T.is_fixed(next3(k))) return false;  // edges (v, p), (q, v)
     // Two pieces of one side meet at 180 degrees, never below the bound.
     return owner_of(v, p) != owner_of(q, v);
+  }
+
+  // The ends of a side: an input segment's, or a protected hull edge's as it was protected.
+  std::pair<Point, Point> side_ends(uint32_t owner) const {
+    if (owner >= kHullSide) return hull_ends_[owner - kHullSide];
+    const auto [i, j] = input_.segments[owner];
+    return {input_.points[i], input_.points[j]};
+  }
+
+  // Whether w lies within 2^-40 (less a margin of 2^-6 of it, toward refining) of the largest
+  // coordinate of a and b from the segment [a, b]: inside the checkers' tolerance T of it,
+  // whose M also counts w and which adds 2^-1060. Floating point on vectors scaled by a power
+  // of two; its error, a few 2^-53 of the coordinates, is far inside the margin.
+  static bool within_side(const Point& w, const Point& a, const Point& b) {
+    double dx = b.x - a.x, dy = b.y - a.y, wx = w.x - a.x, wy = w.y - a.y;
+    const double m = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
+    const double big = std::max({std::abs(dx), std::abs(dy), std::abs(wx), std::abs(wy)});
+    if (!std::isfinite(m) || !std::isfinite(big)) return false;
+    if (!(big > 0)) return true;  // w is a, which is b
+    const int e = std::ilogb(big);
+    dx = std::ldexp(dx, -e), dy = std::ldexp(dy, -e), wx = std::ldexp(wx, -e), wy = std::ldexp(wy, -e);
+    const double len2 = dx * dx + dy * dy;
+    const double f = len2 > 0 ? std::clamp((wx * dx + wy * dy) / len2, 0.0, 1.0) : 0.0;
+    const double distance = std::ldexp(std::hypot(wx - f * dx, wy - f * dy), e);
+    return distance <= std::ldexp(m, -40) * (1 - 0x1p-6);
+  }
+
+  // The min-angle checker's excuse of a feature at the scale of rounding (properties/check.h):
+  // all three corners within T of two sides not on one line, which are closer than 2T there
+  // (where they cross or meet, or along segments ulps apart). No point placed there separates
+  // them: on a 100-point pslg-nearly-parallel the circumcentres and splits of such triangles
+  // spent the whole Steiner budget within 2^-28 of one tangle of shallow crossings. The sides
+  // tried are those of the triangle's fixed edges and of the corners (a split's side, or the
+  // fixed edges at a vertex that existed before refinement).
+  bool flat_between_sides(const Tri& T) {
+    std::array<uint32_t, 12> sides;
+    std::size_t n = 0;
+    auto add = [&](uint32_t owner) {
+      if (owner == kNone || n == sides.size()) return;
+      if (std::find(sides.begin(), sides.begin() + n, owner) == sides.begin() + n) sides[n++] = owner;
+    };
+    for (int i = 0; i < 3; ++i)
+      if (T.is_fixed(i)) add(owner_of(T.v[next3(i)], T.v[prev3(i)]));
+    for (uint32_t v : T.v) {
+      if (v >= base_) {
+        add(vseg_[v]);
+        continue;
+      }
+      this->rotate(v, [&](uint32_t t) {
+        const Tri& X = tris_[t];
+        const int k = X.index(v);
+        if (X.is_fixed(prev3(k))) add(owner_of(v, X.v[next3(k)]));
+        return false;
+      });
+    }
+    std::size_t m = 0;  // the sides every corner is within T of, kept at the front
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::pair<Point, Point> ends = side_ends(sides[i]);
+      if (std::all_of(T.v.begin(), T.v.end(),
+                      [&](uint32_t v) { return within_side(pts_[v], ends.first, ends.second); }))
+        sides[m++] = sides[i];
+    }
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t j = i + 1; j < m; ++j) {
+        const auto [a1, b1] = side_ends(sides[i]);
+        const auto [a2, b2] = side_ends(sides[j]);
+        if (K::orient2d(a1, b1, a2) != 0 || K::orient2d(a1, b1, b2) != 0) return true;
+      }
+    return false;
   }
 
   // From a, in edge vectors scaled by a power of two (exact), so that the squares neither
@@ -779,6 +987,10 @@ class Refiner : public Builder<K> {
       ++rstats_.corners;
       return;
     }
+    if (!s.area_bad && flat_between_sides(T)) {
+      ++rstats_.flat;
+      return;
+    }
     if (!s.area_bad && rung(r, p, q)) {
       ++rstats_.rungs;
       return;
@@ -814,17 +1026,32 @@ class Refiner : public Builder<K> {
     }
     const Location at = this->locate(c, t);
     uint32_t x = at.t;
-    if (at.kind == Location::vertex || at.kind == Location::outside || !kept(x)) {
+    if (at.kind == Location::vertex) {
       ++rstats_.unplaceable;
       return;
     }
     mark_.resize(tris_.size(), 0);
     std::vector<std::pair<uint32_t, uint32_t>> hit;
-    if (at.kind == Location::edge && tris_[x].is_fixed(at.i))
+    if (at.kind == Location::outside || !kept(x)) {
+      // Beyond the domain's boundary: Ruppert's rule, the subsegment in the way is split (as
+      // for a point hidden behind one, below). Every subsegment the point encroaches is
+      // normally split by then, but not one whose encroaching vertex lies at the scale of
+      // rounding from it (encroached()): a vertex ulps inside the hull, behind which a
+      // circumcentre falls outside (pslg-nearly-parallel with --convex-hull).
+      // Only a subsegment whose diametral circle holds the point, as the rule is: where the
+      // tolerance is large against the features (coordinates 10^10 apart), vertices at its
+      // scale are many, and splitting whatever lay in the way ran to the Steiner budget.
+      const auto blocked = blocking_subsegment(t, c);
+      if (blocked.first == kNone || !encroaches(c, pts_[blocked.first], pts_[blocked.second])) {
+        ++rstats_.unplaceable;
+        return;
+      }
+      hit.push_back(blocked);
+    } else if (at.kind == Location::edge && tris_[x].is_fixed(at.i))
       hit.push_back({tris_[x].v[next3(at.i)], tris_[x].v[prev3(at.i)]});
     else
       hit = encroached_by(c, x);
-    if (at.kind == Location::edge && hit.empty() && kept(tris_[x].n[at.i])) {
+    if (hit.empty() && at.kind == Location::edge && kept(tris_[x].n[at.i])) {
       const auto more = encroached_by(c, tris_[x].n[at.i]);
       hit.insert(hit.end(), more.begin(), more.end());
     }
@@ -862,6 +1089,7 @@ class Refiner : public Builder<K> {
   }
 
   void refine() {
+    refining_ = true;
     eaten_.resize(tris_.size(), 0);
     for (uint32_t t = 0; t < tris_.size(); ++t) {
       if (!kept(t)) continue;
@@ -895,7 +1123,13 @@ class Refiner : public Builder<K> {
   uint32_t base_ = 0;             // vertices below it existed before refinement
   std::vector<uint32_t> vseg_;    // per vertex: the side (owner) a refinement split put it on
   uint32_t hull_sides_ = 0;       // protected hull edges so far
+  std::unordered_set<uint64_t> bent_;  // (owner, vertex) pairs bent (bend): each at most once
+  std::vector<uint32_t> flipped_;      // the triangles a bend's flips made
+  // Pieces a bend made part of more sides than owner_ names: those others.
+  std::unordered_map<uint64_t, std::vector<uint32_t>> also_;
+  bool refining_ = false;              // refine() has examined every triangle once
   std::vector<Segment> hull_pieces_;  // the protected hull edges, for the output
+  std::vector<std::pair<Point, Point>> hull_ends_;  // per hull side: its ends when protected
   std::vector<uint8_t> apex_;     // per vertex: apex
   std::unordered_map<uint64_t, uint32_t> meet_;  // pair of sides below 60 degrees -> their apex
   std::size_t steiner_ = 0;       // points refinement added

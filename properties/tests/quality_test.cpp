@@ -501,3 +501,39 @@ TEST_CASE("min-angle excuses a corner at a crossing between two segments' chain 
   CHECK(flags(r1, "min-angle", "at vertex 4 is below the bound", {2}, {4}));
   CHECK_FALSE(has_note(r1, "excused"));
 }
+
+TEST_CASE("min-angle excuses a triangle facing an edge between input points within T",
+          "[properties][min-angle]") {
+  // Segments s1 = [(1, 0), (3, 1)] and s2 = [(1, 1e-13), (3, 2)] start 1e-13 apart (T is
+  // 2^-40·3, about 2.7e-12): the input's own feature at the scale of rounding. Triangle
+  // (a1, a2, r) with r = (3, 0.5) has about 1.4e-12 degrees at r, facing the edge a1 a2; it is
+  // no rung (r is far from both ends) and no corner (the angle at r is between no segments).
+  Input in{{{1, 0}, {3, 1}, {1, 1e-13}, {3, 2}}, {{0, 1}, {2, 3}}, {}};
+  auto with = [&](const Input& input, Point r) {
+    std::vector<Point> v = input.points;
+    v.push_back(r);  // vertex 4
+    return Mesh{v, {{0, 4, 2}}, {}};
+  };
+  auto near = properties::check(in, with(in, {3, 0.5}), Expect{Expectation::cdt, 20, 0});
+  INFO(dump(near));
+  CHECK(of(near, "min-angle").empty());
+  CHECK(has_note(near, "min-angle: 1 triangle below the bound is excused as facing an edge "
+                       "between two input points within T of each other (a feature of the input "
+                       "at the scale of rounding) at input vertex "));
+  // 1e-11 apart, beyond T: the same triangle is flagged.
+  Input far = in;
+  far.points[2] = {1, 1e-11};
+  auto r1 = properties::check(far, with(far, {3, 0.5}), Expect{Expectation::cdt, 20, 0});
+  INFO(dump(r1));
+  CHECK(flags(r1, "min-angle", "at vertex 4 is below the bound", {0}, {4}));
+  CHECK_FALSE(has_note(r1, "excused"));
+  // The edge's ends must be input points: with a2 a Steiner vertex at the same place the
+  // triangle is flagged (a refiner's own point so near an input point is no input feature).
+  Input lone{{{1, 0}, {3, 1}, {3, 2}}, {{0, 1}, {0, 2}}, {}};
+  std::vector<Point> v = lone.points;
+  v.insert(v.end(), {{3, 0.5}, {1, 1e-13}});  // vertices 3 (r) and 4 (a2, Steiner)
+  auto r2 = properties::check(lone, Mesh{v, {{0, 3, 4}}, {}}, Expect{Expectation::cdt, 20, 0});
+  INFO(dump(r2));
+  CHECK(flags(r2, "min-angle", "at vertex 3 is below the bound", {0}, {3}));
+  CHECK_FALSE(has_note(r2, "excused as facing"));
+}

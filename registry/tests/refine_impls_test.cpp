@@ -110,29 +110,16 @@ TEST_CASE("refine: every PSLG family at 20 and 30 degrees is certified", "[refin
             const Input in = family.generate(n, seed);
             INFO(family.name << " n=" << n << " seed=" << seed << " --min-angle " << angle
                              << (keep ? " --convex-hull" : ""));
-            // Bundles of segments ulps apart are features doubles cannot refine: there refine
-            // leaves triangles below the bound, and says so, or cascades until its budget (a
-            // smaller one here), and must end with a valid constrained Delaunay mesh (README:
-            // what is guaranteed). Segments ending an ulp from another (pslg-near-crossing)
-            // are certified like every other family.
-            const bool ulp_features = family.name == "pslg-nearly-parallel";
-            const Refined r = refine(in, angle, 0, keep, ulp_features ? 20'000 : 200'000);
+            // Bundles of segments ulps apart (pslg-nearly-parallel) and segments ending an ulp
+            // from another (pslg-near-crossing) too: refine leaves triangles there, which the
+            // checker excuses (README: what is guaranteed).
+            const Refined r = refine(in, angle, 0, keep, 200'000);
             INFO("smallest angle " << smallest_angle(r.mesh) << ", Steiner points "
                                    << r.mesh.vertices.size() - in.points.size());
-            if (!ulp_features) CHECK_FALSE(r.stats.stopped);
-            const properties::Report report =
-                certify(in, r.mesh, r.stats.stopped ? 0 : angle, 0, keep);
+            CHECK_FALSE(r.stats.stopped);
+            const properties::Report report = certify(in, r.mesh, angle, 0, keep);
             INFO(summary(report));
-            if (!ulp_features) {
-              REQUIRE(report.ok());
-              continue;
-            }
-            // A missed bound only where refine reported giving up; everything else holds.
-            const uint64_t gave_up = r.stats.unplaceable + r.stats.unsplittable + r.stats.ulp_apexes;
-            for (const auto& v : report.violations) {
-              INFO(v.property << ": " << v.reason);
-              CHECK((v.property == "min-angle" && gave_up > 0));
-            }
+            REQUIRE(report.ok());
           }
   }
 }
@@ -148,7 +135,9 @@ TEST_CASE("refine: the square with a square hole reaches 33 degrees and an area 
     REQUIRE(report.ok());
     // No input angle below 60 degrees: nothing may be excused, the bound holds everywhere.
     CHECK(smallest_angle(r.mesh) >= angle - 1e-9);
-    CHECK(r.stats.corners + r.stats.unplaceable + r.stats.unsplittable + r.stats.ulp_apexes == 0);
+    CHECK(r.stats.corners + r.stats.unplaceable + r.stats.unsplittable + r.stats.ulp_apexes +
+              r.stats.flat ==
+          0);
   }
   const Refined r = refine(in, 25, 0.05, false);
   const properties::Report report = certify(in, r.mesh, 25, 0.05, false);
@@ -218,7 +207,7 @@ TEST_CASE("refine: a segment ending an ulp from another bends it, and the bound 
     CHECK(report.ok());
     CHECK(r.stats.bent == 1);
     CHECK(r.stats.ulp_apexes + r.stats.unplaceable + r.stats.unsplittable + r.stats.corners +
-              r.stats.rungs ==
+              r.stats.rungs + r.stats.flat ==
           0);
   }
 }
@@ -246,7 +235,7 @@ TEST_CASE("refine: a boundary piece beside an ulp-thin sliver is split inside th
     CHECK(report.ok());
     CHECK(r.stats.bent >= 1);
     CHECK(r.stats.inward >= 1);
-    CHECK(r.stats.unsplittable + r.stats.unplaceable + r.stats.ulp_apexes == 0);
+    CHECK(r.stats.unsplittable + r.stats.unplaceable + r.stats.ulp_apexes + r.stats.flat == 0);
   }
 }
 
@@ -254,9 +243,12 @@ TEST_CASE("refine: no point is put beside an edge below 2^-44 of the coordinates
           "[refine]") {
   // Bundles of segments a few ulps apart (pslg-nearly-parallel): a bad triangle whose shortest
   // edge is below 2^-44 of its coordinates is left, counted as unplaceable, as splits stop at
-  // 2^-44. Points put there made more such triangles: at 100 points, seed 2, 20 degrees,
-  // 19,508 circumcentres and off-centres within 2^-39 of one point until the budget of 2·10^4
-  // stopped it; at 10 points, seed 1, 30 degrees, a 24.3 degree triangle was left.
+  // 2^-44; one within 2^-40 of two segments not on one line is left too, counted as flat. Points
+  // put there made more such triangles: at 100 points, seed 2, 20 degrees, 19,508
+  // circumcentres and off-centres within 2^-39 of one point until the budget of 2·10^4 stopped
+  // it; at 10 points, seed 1, 30 degrees, a 24.3 degree triangle was left. What is left there
+  // the checker excuses (rungs and corners at the cluster of bundle ends, features of the input
+  // within T).
   const fuzz::Family* family = fuzz::find_family("pslg-nearly-parallel");
   REQUIRE(family != nullptr);
   for (const auto& [n, seed, angle] : {std::tuple{10, 1, 30.0}, {10, 2, 30.0}, {100, 2, 20.0}}) {
@@ -267,10 +259,15 @@ TEST_CASE("refine: no point is put beside an edge below 2^-44 of the coordinates
     CHECK_FALSE(r.stats.stopped);
     const properties::Report report = certify(in, r.mesh, angle, 0, true);
     INFO(summary(report));
-    if (n == 10) CHECK(report.ok());
-    for (const auto& v : report.violations) CHECK(v.property == "min-angle");
-    CHECK(r.stats.unplaceable > 0);
+    CHECK(report.ok());
+    CHECK(r.stats.unplaceable + r.stats.flat > 0);
   }
+  // Seed 1 at 100 points and 20 degrees: 986 vertices when the sides leaving a cluster of
+  // bundle ends ulps apart met at none of its vertices (find_apexes), 375 since.
+  const Input in = family->generate(100, 1);
+  const Refined r = refine(in, 20, 0, true, 20'000);
+  INFO(r.mesh.vertices.size() << " vertices");
+  CHECK(r.mesh.vertices.size() < 600);
 }
 
 TEST_CASE("refine: a point hidden behind a subsegment splits it instead", "[refine]") {
@@ -308,5 +305,6 @@ TEST_CASE("refine: a vertex an ulp from a segment is left, and counted", "[refin
   INFO(summary(report));
   for (const auto& v : report.violations) CHECK((v.property == "min-angle" || v.property == "max-area"));
   CHECK(r.stats.ulp_apexes > 0);
-  if (!report.ok()) CHECK(r.stats.ulp_apexes + r.stats.unplaceable + r.stats.unsplittable > 0);
+  if (!report.ok())
+    CHECK(r.stats.ulp_apexes + r.stats.unplaceable + r.stats.unsplittable + r.stats.flat > 0);
 }
