@@ -1033,16 +1033,15 @@ class Refiner : public Builder<K> {
     mark_.resize(tris_.size(), 0);
     std::vector<std::pair<uint32_t, uint32_t>> hit;
     if (at.kind == Location::outside || !kept(x)) {
-      // Beyond the domain's boundary: Ruppert's rule, the subsegment in the way is split (as
-      // for a point hidden behind one, below). Every subsegment the point encroaches is
-      // normally split by then, but not one whose encroaching vertex lies at the scale of
+      // Beyond the domain's boundary: the subsegment in the way is split, as for a point hidden
+      // behind one (below). Ruppert's rule splits the subsegments the point encroaches, which
+      // are normally split by then; not one whose encroaching vertex lies at the scale of
       // rounding from it (encroached()): a vertex ulps inside the hull, behind which a
-      // circumcentre falls outside (pslg-nearly-parallel with --convex-hull).
-      // Only a subsegment whose diametral circle holds the point, as the rule is: where the
-      // tolerance is large against the features (coordinates 10^10 apart), vertices at its
-      // scale are many, and splitting whatever lay in the way ran to the Steiner budget.
+      // circumcentre falls outside (pslg-nearly-parallel with --convex-hull), and not always
+      // inside the diametral circle of the piece in the way (the bundle ends' clusters at 16
+      // points: splitting only such pieces left 12 of 30 cases short of the bound).
       const auto blocked = blocking_subsegment(t, c);
-      if (blocked.first == kNone || !encroaches(c, pts_[blocked.first], pts_[blocked.second])) {
+      if (blocked.first == kNone) {
         ++rstats_.unplaceable;
         return;
       }

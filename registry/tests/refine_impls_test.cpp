@@ -124,6 +124,26 @@ TEST_CASE("refine: every PSLG family at 20 and 30 degrees is certified", "[refin
   }
 }
 
+TEST_CASE("refine: small bundles of segments ulps apart are certified on more seeds", "[refine]") {
+  // pslg-nearly-parallel beyond the seeds of the family test, with the hull kept, where the
+  // clusters of bundle ends sit on the hull: at 16, 20 and 24 points, seeds 1 to 5, 20 and 30
+  // degrees, 7b1c2f9 missed the bound in all 30 cases, and with a circumcentre beyond the
+  // boundary splitting only a piece whose diametral circle held it, 12 of 30.
+  const fuzz::Family* family = fuzz::find_family("pslg-nearly-parallel");
+  REQUIRE(family != nullptr);
+  for (std::size_t n : {16, 20, 24})
+    for (uint64_t seed = 1; seed <= 5; ++seed)
+      for (double angle : {20.0, 30.0}) {
+        const Input in = family->generate(n, seed);
+        INFO("n=" << n << " seed=" << seed << " --min-angle " << angle << " --convex-hull");
+        const Refined r = refine(in, angle, 0, true, 200'000);
+        CHECK_FALSE(r.stats.stopped);
+        const properties::Report report = certify(in, r.mesh, angle, 0, true);
+        INFO(summary(report));
+        CHECK(report.ok());
+      }
+}
+
 TEST_CASE("refine: the square with a square hole reaches 33 degrees and an area bound",
           "[refine]") {
   const Input in = square_with_hole();
