@@ -39,7 +39,8 @@
 //     count as encroaching it, below);
 //   - a bad triangle whose three corners lie within 2^-40 of their coordinates of two sides
 //     not on one line (where they cross, meet, or run ulps apart) is left, counted and warned:
-//     no point put there separates them;
+//     no point put there separates them (the checker has no rule of its own for these; its
+//     rungs and corners excused every one measured, and one they do not is a violation);
 //   - a point that cannot be placed (on a vertex, or a split whose rounded point would turn a
 //     triangle over) leaves its triangle, counted and warned, and so does a bad triangle whose
 //     shortest edge is below 2^-44 of its coordinates (points put there only make more such

@@ -9,11 +9,13 @@
 //        fixed edges, and flips only unfixed edges, so a flip never joins the two regions and
 //        every new triangle inherits the flag of the triangle it was cut from; two steps eat a
 //        kept sliver and unfix the edge it shared with the outside, after fixing its other two
-//        (the bend on the hull, bend_through_ulp_apexes, and split_inward);
+//        (a bend with no kept triangle beyond, bend(), before or during refinement, and
+//        split_inward); an eaten triangle's entry in bad_ is dropped when popped;
 //   (R2) the triangulation is the CDT of its vertices and fixed edges (I2 holds after every
 //        insertion: each one is split + Lawson legalize_around, which never flips a fixed edge);
 //   (R3) every kept triangle that was bad when last changed is in bad_, and every fixed edge of
-//        a triangle that changed is in segments_: stale entries are dropped when popped.
+//        a triangle that changed is in segments_: stale entries are dropped when popped (a bend
+//        during refinement examines the triangles around its vertex and those its flips made).
 // Ruppert's order: the encroached subsegments are all split before the next bad triangle is
 // examined, so a circumcentre normally lands in the domain, visible from its triangle.
 
@@ -147,7 +149,8 @@ class Refiner : public Builder<K> {
   // The sliver between them cannot be refined (every split would follow the vertex down to an
   // ulp), so the subsegment is bent through the vertex: the two edges of the sliver that meet
   // there become its pieces. With kept triangles on both sides the old edge is flipped away;
-  // on the hull (a ghost beyond) the sliver leaves the domain, a pocket within T of the hull.
+  // with none beyond (the hull, a hole, a sliver bent off before) the sliver leaves the domain,
+  // a pocket within T of the boundary. bend() is one such bend, also used during refinement.
   // What is left at the vertex is the input's own angle, between its segments and the chain,
   // which the corner and rung rules see (find_apexes runs after this). The chain stays within
   // the checkers' tolerance T of its segment (at_rounding_scale is T's 2^-40), and the vertex is
@@ -175,7 +178,7 @@ class Refiner : public Builder<K> {
       if (kept(t) && X.is_fixed(k)) todo.push_back({X.v[next3(k)], X.v[prev3(k)]});
       return false;
     });
-    if (bend_all(todo, 44)) after_insert(v);
+    bend_all(todo, 44);
   }
 
   // Whether any bent; `below` as bend's.
@@ -216,10 +219,11 @@ class Refiner : public Builder<K> {
     if (const auto it = also_.find(edge_key(a, b)); it != also_.end())
       sides.insert(sides.end(), it->second.begin(), it->second.end());
     for (const auto& [x, k, y] : {std::tuple{t, i, u}, std::tuple{u, tris_[u].link(t), t}}) {
-      // Beyond a hull side lies a ghost, or a sliver bent off the hull before (the next
-      // vertex of a cluster ulps inside the hull: a chain bends through each in turn).
-      const bool flat = kept(y), outer = !kept(y);
-      if (!kept(x) || !(flat || outer)) continue;
+      // Beyond lies a kept triangle (flat: the old edge flips away) or none: a ghost, a hole,
+      // the carved exterior, or a sliver bent off before (the next vertex of a cluster ulps
+      // inside the hull: a chain bends through each in turn).
+      const bool flat = kept(y), outer = !flat;
+      if (!kept(x)) continue;
       const uint32_t w = tris_[x].v[k];
       // And within T of the side itself, not only of the piece's line: pieces bent before
       // are off their side by up to that, and bends of bends would add up past T.
@@ -265,6 +269,9 @@ class Refiner : public Builder<K> {
         eaten_[x] = 1;
       }
       ++rstats_.bent;
+      // During refinement the new pieces (both end at w) are tested, and the triangles around
+      // w examined, as an insertion's are.
+      if (refining_) after_insert(w);
       return w;
     }
     return kNone;
@@ -334,6 +341,15 @@ class Refiner : public Builder<K> {
       const auto [t, i] = this->find_edge(static_cast<uint32_t>(key >> 32),
                                           static_cast<uint32_t>(key & 0xffffffffu));
       if (t == kNone) fail("a protected hull edge is no edge");
+      // A piece a bend made part of an input segment too stays fixed, as that segment's.
+      if (const auto it = also_.find(key); it != also_.end()) {
+        const auto segment = std::find_if(it->second.begin(), it->second.end(),
+                                          [](uint32_t side) { return side < kHullSide; });
+        if (segment != it->second.end()) {  // output() lists it, a fixed edge
+          owner_[key] = *segment;
+          continue;
+        }
+      }
       this->set_fixed(t, i, false);
       owner_.erase(key);
       // A piece between a sliver bent off the hull and the outside borders the domain no more.
@@ -602,22 +618,16 @@ class Refiner : public Builder<K> {
         x = y;
       }
       if (kept(x) && !kept(tris_[x].n[k]) && split_inward(x, k, candidates)) return true;
-      if (const uint32_t w = bend(a, b); w != kNone) {
-        after_insert(w);
-        return true;
-      }
-      // Or a sliver beside it is bounded by another fixed edge that its apex (a or b) lies
-      // beside at the scale of rounding (two chains of a bundle leaving one vertex): that
-      // edge bends through it, and the sliver goes.
+      if (bend(a, b) != kNone) return true;
+      // Or a sliver beside it has another fixed edge that a vertex of the sliver lies beside at
+      // the scale of rounding (two chains of a bundle leaving one vertex): that edge bends
+      // through it, and the sliver goes.
       for (const auto& [x2, k2] : {std::pair{t, i}, std::pair{tris_[t].n[i], tris_[tris_[t].n[i]].link(t)}}) {
         if (!kept(x2)) continue;
         const Tri X = tris_[x2];
         for (int e : {next3(k2), prev3(k2)}) {
           if (!X.is_fixed(e)) continue;
-          if (const uint32_t w = bend(X.v[next3(e)], X.v[prev3(e)]); w != kNone) {
-            after_insert(w);
-            return true;
-          }
+          if (bend(X.v[next3(e)], X.v[prev3(e)]) != kNone) return true;
         }
       }
       ++rstats_.unsplittable;
@@ -654,8 +664,9 @@ class Refiner : public Builder<K> {
     return (x.x - o.x) * (e1.x - e0.x) + (x.y - o.y) * (e1.y - e0.y) >= 0 ? e1 : e0;
   }
 
-  // The vertices that existed before refinement, joined to v and within 2^-40 of their
-  // coordinates of it (Chebyshev).
+  // The vertices that existed before refinement, joined to v and within 2^-41 of their
+  // coordinates of it in each coordinate (so within 2^-40.5 < T in distance, as the checker's
+  // apexes within T of both segments are).
   std::vector<uint32_t> cluster_of(uint32_t v) {
     std::vector<uint32_t> near;
     const Point& p = pts_[v];
@@ -664,7 +675,7 @@ class Refiner : public Builder<K> {
         if (w == v || w == kGhost || w >= base_) continue;
         const Point& q = pts_[w];
         const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
-        if (std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) <= std::ldexp(m, -40) &&
+        if (std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) <= std::ldexp(m, -41) &&
             std::find(near.begin(), near.end(), w) == near.end())
           near.push_back(w);
       }
@@ -864,13 +875,16 @@ class Refiner : public Builder<K> {
     return distance <= std::ldexp(m, -40) * (1 - 0x1p-6);
   }
 
-  // The min-angle checker's excuse of a feature at the scale of rounding (properties/check.h):
-  // all three corners within T of two sides not on one line, which are closer than 2T there
-  // (where they cross or meet, or along segments ulps apart). No point placed there separates
-  // them: on a 100-point pslg-nearly-parallel the circumcentres and splits of such triangles
-  // spent the whole Steiner budget within 2^-28 of one tangle of shallow crossings. The sides
-  // tried are those of the triangle's fixed edges and of the corners (a split's side, or the
-  // fixed edges at a vertex that existed before refinement).
+  // A feature at the scale of rounding: all three corners within T of two sides not on one
+  // line, which are closer than 2T there (where they cross or meet, or along segments ulps
+  // apart). No point placed there separates them: on a 100-point pslg-nearly-parallel the
+  // circumcentres and splits of such triangles spent the whole Steiner budget within 2^-28 of
+  // one tangle of shallow crossings. The checker has no rule of its own for these: its rungs
+  // (an apex at any used vertex within T of both segments) and corners excused every one we
+  // measured; one they do not is a violation, which fuzz_refine allows only where refine
+  // counted a give-up (flat is one). The sides tried are those of the triangle's fixed edges
+  // and of the corners (a split's side, or the fixed edges at a vertex that existed before
+  // refinement).
   bool flat_between_sides(const Tri& T) {
     std::array<uint32_t, 12> sides;
     std::size_t n = 0;
@@ -979,6 +993,8 @@ class Refiner : public Builder<K> {
   }
 
   void fix_triangle(uint32_t t) {
+    // Eaten since it was queued (a bend or an inward split took it out of the domain).
+    if (!kept(t)) return;
     const Shape s = shape(t);
     if (!s.angle_bad && !s.area_bad) return;
     const Tri T = tris_[t];
@@ -1097,8 +1113,9 @@ class Refiner : public Builder<K> {
       for (int i = 0; i < 3; ++i)
         if (T.is_fixed(i)) segments_.push_back({T.v[next3(i)], T.v[prev3(i)]});
     }
-    // Every step pops an entry; entries are pushed only by insertions, which the Steiner
-    // budget bounds, a few dozen per insertion around an ordinary vertex.
+    // Every step pops an entry; entries are pushed by insertions, which the Steiner budget
+    // bounds, a few dozen per insertion around an ordinary vertex, by bends, at most one per
+    // (side, vertex), and by a failed fix's retry after a split.
     uint64_t steps = 0;
     while (!rstats_.stopped) {
       if (++steps > 64 * (tris_.size() + steiner_) + (uint64_t{1} << 20))
@@ -1126,7 +1143,7 @@ class Refiner : public Builder<K> {
   std::vector<uint32_t> flipped_;      // the triangles a bend's flips made
   // Pieces a bend made part of more sides than owner_ names: those others.
   std::unordered_map<uint64_t, std::vector<uint32_t>> also_;
-  bool refining_ = false;              // refine() has examined every triangle once
+  bool refining_ = false;              // refine() has begun: bends examine what they change
   std::vector<Segment> hull_pieces_;  // the protected hull edges, for the output
   std::vector<std::pair<Point, Point>> hull_ends_;  // per hull side: its ends when protected
   std::vector<uint8_t> apex_;     // per vertex: apex

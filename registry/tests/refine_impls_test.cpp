@@ -283,7 +283,7 @@ TEST_CASE("refine: no point is put beside an edge below 2^-44 of the coordinates
     CHECK(r.stats.unplaceable + r.stats.flat > 0);
   }
   // Seed 1 at 100 points and 20 degrees: 986 vertices when the sides leaving a cluster of
-  // bundle ends ulps apart met at none of its vertices (find_apexes), 375 since.
+  // bundle ends ulps apart met at none of its vertices (find_apexes), 349 since.
   const Input in = family->generate(100, 1);
   const Refined r = refine(in, 20, 0, true, 20'000);
   INFO(r.mesh.vertices.size() << " vertices");
