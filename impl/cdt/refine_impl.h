@@ -222,7 +222,7 @@ class Refiner : public Builder<K> {
       // Beyond lies a kept triangle (flat: the old edge flips away) or none: a ghost, a hole,
       // the carved exterior, or a sliver bent off before (the next vertex of a cluster ulps
       // inside the hull: a chain bends through each in turn).
-      const bool flat = kept(y), outer = !flat;
+      const bool flat = kept(y);
       if (!kept(x)) continue;
       const uint32_t w = tris_[x].v[k];
       // And within T of the side itself, not only of the piece's line: pieces bent before
@@ -238,7 +238,7 @@ class Refiner : public Builder<K> {
       // Off the hull the sliver goes, and with it its corners at a and b: each must keep
       // another kept triangle (two ulp-close vertices on the hull would otherwise leave one
       // in none).
-      if (outer && !(kept_beside(a, x) && kept_beside(b, x))) continue;
+      if (!flat && !(kept_beside(a, x) && kept_beside(b, x))) continue;
       if (!bent_.insert(uint64_t{owner} << 32 | w).second) continue;
       this->set_fixed(t, i, false);
       owner_.erase(edge_key(a, b));
@@ -260,11 +260,7 @@ class Refiner : public Builder<K> {
         // During refinement the triangles the flips made are examined like an insertion's
         // (before it, refine() examines every triangle).
         if (refining_)
-          for (uint32_t f : flipped_) {
-            consider(f);
-            for (int e = 0; e < 3; ++e)
-              if (tris_[f].is_fixed(e)) segments_.push_back({tris_[f].v[next3(e)], tris_[f].v[prev3(e)]});
-          }
+          for (uint32_t f : flipped_) examine(f);
       } else {
         eaten_[x] = 1;
       }
@@ -485,13 +481,19 @@ class Refiner : public Builder<K> {
   // the kept triangles around it re-examined.
   void after_insert(uint32_t v) {
     this->rotate(v, [&](uint32_t t) {
-      if (!kept(t)) return false;
-      consider(t);
-      const Tri& T = tris_[t];
-      for (int i = 0; i < 3; ++i)
-        if (T.is_fixed(i)) segments_.push_back({T.v[next3(i)], T.v[prev3(i)]});
+      examine(t);
       return false;
     });
+  }
+
+  // A kept triangle that changed (or is seen first) is queued if bad, and its fixed edges are
+  // queued for the encroachment test.
+  void examine(uint32_t t) {
+    if (!kept(t)) return;
+    consider(t);
+    const Tri& T = tris_[t];
+    for (int i = 0; i < 3; ++i)
+      if (T.is_fixed(i)) segments_.push_back({T.v[next3(i)], T.v[prev3(i)]});
   }
 
   uint32_t add_vertex(const Point& p, uint32_t on_segment) {
@@ -650,17 +652,20 @@ class Refiner : public Builder<K> {
     return true;
   }
 
+  // Whether p and q differ by at most 2^-below of their largest |coordinate| in each
+  // coordinate (floating point).
+  static bool ulps_apart(const Point& p, const Point& q, int below) {
+    const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
+    return std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) <= std::ldexp(m, -below);
+  }
+
   // Where a side leaves o through its next chain vertex x: the end of the side beyond x (by the
   // sign of (x - o)·(e1 - e0)), or, when o lies within 2^-40 of its coordinates of an end
-  // (Chebyshev), the other end, whichever way the first piece was bent.
+  // (in each coordinate), the other end, whichever way the first piece was bent.
   Point toward(uint32_t side, const Point& o, const Point& x) const {
     const auto [e0, e1] = side_ends(side);
-    auto near = [&](const Point& e) {
-      const double m = std::max({std::abs(o.x), std::abs(o.y), std::abs(e.x), std::abs(e.y)});
-      return std::max(std::abs(o.x - e.x), std::abs(o.y - e.y)) <= std::ldexp(m, -40);
-    };
-    if (near(e0)) return e1;
-    if (near(e1)) return e0;
+    if (ulps_apart(o, e0, 40)) return e1;
+    if (ulps_apart(o, e1, 40)) return e0;
     return (x.x - o.x) * (e1.x - e0.x) + (x.y - o.y) * (e1.y - e0.y) >= 0 ? e1 : e0;
   }
 
@@ -669,16 +674,11 @@ class Refiner : public Builder<K> {
   // apexes within T of both segments are).
   std::vector<uint32_t> cluster_of(uint32_t v) {
     std::vector<uint32_t> near;
-    const Point& p = pts_[v];
     this->rotate(v, [&](uint32_t t) {
-      for (uint32_t w : tris_[t].v) {
-        if (w == v || w == kGhost || w >= base_) continue;
-        const Point& q = pts_[w];
-        const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
-        if (std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) <= std::ldexp(m, -41) &&
+      for (uint32_t w : tris_[t].v)
+        if (w != v && w != kGhost && w < base_ && ulps_apart(pts_[v], pts_[w], 41) &&
             std::find(near.begin(), near.end(), w) == near.end())
           near.push_back(w);
-      }
       return false;
     });
     return near;
@@ -778,10 +778,11 @@ class Refiner : public Builder<K> {
   // After protect(), from the mesh: at every vertex that existed before refinement (an input
   // vertex or a crossing), the fixed edges leaving it, by side; two sides leaving at an angle
   // below 60 degrees make the vertex an apex, where they meet (meet_).
-  // A side leaves v toward the end of it farther from v, not toward the next vertex of its
-  // chain: a chain bent through a vertex an ulp away (a cluster of segment ends ulps apart, at
-  // the end of a bundle) leaves in a direction that rounding chose, and the small angles at
-  // the cluster went unseen (a cascade of 1.5·10^4 points beside one on pslg-nearly-parallel).
+  // A side leaves v toward the end of its segment beyond the next chain vertex (toward), not
+  // toward that vertex: a chain bent through a vertex an ulp away (a cluster of segment ends
+  // ulps apart, at the end of a bundle) leaves in a direction that rounding chose, and the
+  // small angles at the cluster went unseen (a cascade of 1.5·10^4 points beside one on
+  // pslg-nearly-parallel).
   void find_apexes() {
     apex_.assign(pts_.size(), 0);
     std::vector<std::pair<Point, uint32_t>> out;  // (the side's far end, side)
@@ -801,8 +802,8 @@ class Refiner : public Builder<K> {
         });
       };
       sides_at(v);
-      // And the sides leaving the vertices joined to v within 2^-40 of their coordinates (a
-      // cluster of segment ends ulps apart): they meet at v as far as any split can tell.
+      // And the sides leaving the vertices of v's cluster (cluster_of: segment ends ulps
+      // apart): they meet at v as far as any split can tell.
       for (uint32_t w : cluster_of(v)) sides_at(w);
       for (std::size_t i = 0; i < out.size(); ++i)
         for (std::size_t j = i + 1; j < out.size(); ++j) {
@@ -859,20 +860,17 @@ class Refiner : public Builder<K> {
 
   // Whether w lies within 2^-40 (less a margin of 2^-6 of it, toward refining) of the largest
   // coordinate of a and b from the segment [a, b]: inside the checkers' tolerance T of it,
-  // whose M also counts w and which adds 2^-1060. Floating point on vectors scaled by a power
-  // of two; its error, a few 2^-53 of the coordinates, is far inside the margin.
+  // whose M also counts w and which adds 2^-1060. The builder's distance_to_piece on the points
+  // scaled by a power of two; its error, a few 2^-53 of the coordinates, is far inside the
+  // margin.
   static bool within_side(const Point& w, const Point& a, const Point& b) {
-    double dx = b.x - a.x, dy = b.y - a.y, wx = w.x - a.x, wy = w.y - a.y;
     const double m = std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
-    const double big = std::max({std::abs(dx), std::abs(dy), std::abs(wx), std::abs(wy)});
-    if (!std::isfinite(m) || !std::isfinite(big)) return false;
-    if (!(big > 0)) return true;  // w is a, which is b
+    const double big = std::max({m, std::abs(w.x), std::abs(w.y)});
+    if (!std::isfinite(big)) return false;
+    if (!(big > 0)) return true;  // all at the origin
     const int e = std::ilogb(big);
-    dx = std::ldexp(dx, -e), dy = std::ldexp(dy, -e), wx = std::ldexp(wx, -e), wy = std::ldexp(wy, -e);
-    const double len2 = dx * dx + dy * dy;
-    const double f = len2 > 0 ? std::clamp((wx * dx + wy * dy) / len2, 0.0, 1.0) : 0.0;
-    const double distance = std::ldexp(std::hypot(wx - f * dx, wy - f * dy), e);
-    return distance <= std::ldexp(m, -40) * (1 - 0x1p-6);
+    auto s = [e](const Point& r) { return Point{std::ldexp(r.x, -e), std::ldexp(r.y, -e)}; };
+    return B::distance_to_piece(s(w), s(a), s(b)) <= std::ldexp(m, -40 - e) * (1 - 0x1p-6);
   }
 
   // A feature at the scale of rounding: all three corners within T of two sides not on one
@@ -1106,13 +1104,7 @@ class Refiner : public Builder<K> {
   void refine() {
     refining_ = true;
     eaten_.resize(tris_.size(), 0);
-    for (uint32_t t = 0; t < tris_.size(); ++t) {
-      if (!kept(t)) continue;
-      consider(t);
-      const Tri& T = tris_[t];
-      for (int i = 0; i < 3; ++i)
-        if (T.is_fixed(i)) segments_.push_back({T.v[next3(i)], T.v[prev3(i)]});
-    }
+    for (uint32_t t = 0; t < tris_.size(); ++t) examine(t);
     // Every step pops an entry; entries are pushed by insertions, which the Steiner budget
     // bounds, a few dozen per insertion around an ordinary vertex, by bends, at most one per
     // (side, vertex), and by a failed fix's retry after a split.

@@ -504,10 +504,11 @@ TEST_CASE("min-angle excuses a corner at a crossing between two segments' chain 
 
 TEST_CASE("min-angle excuses a triangle facing an edge between input points within T",
           "[properties][min-angle]") {
-  // Segments s1 = [(1, 0), (3, 1)] and s2 = [(1, 1e-13), (3, 2)] start 1e-13 apart (T is
-  // 2^-40·3, about 2.7e-12): the input's own feature at the scale of rounding. Triangle
-  // (a1, a2, r) with r = (3, 0.5) has about 1.4e-12 degrees at r, facing the edge a1 a2; it is
-  // no rung (r is far from both ends) and no corner (the angle at r is between no segments).
+  // Segments s1 = [(1, 0), (3, 1)] and s2 = [(1, 1e-13), (3, 2)] start 1e-13 apart (T, with M
+  // the larger |coordinate| of the two starts, is 2^-40, about 9.1e-13): the input's own
+  // feature at the scale of rounding. Triangle (a1, a2, r) with r = (3, 0.5) has about 2.7e-12
+  // degrees at r, facing the edge a1 a2; it is no rung (r is far from both ends) and no corner
+  // (the angle at r is between no segments).
   Input in{{{1, 0}, {3, 1}, {1, 1e-13}, {3, 2}}, {{0, 1}, {2, 3}}, {}};
   auto with = [&](const Input& input, Point r) {
     std::vector<Point> v = input.points;
